@@ -1,0 +1,34 @@
+/* eigen_impl.h: private pieces shared by the ARPACK and dense eigensolver paths. */
+#ifndef SQ_EIGEN_IMPL_H
+#define SQ_EIGEN_IMPL_H
+
+#include "squeal/sq_eigen.h"
+
+/* What the caller wants, in lambda units. */
+typedef struct {
+    int band;          /* 1: every lambda in [lo, hi]; 0: the `count` nearest to sigma */
+    double lo, hi;     /* band limits, rad^2/s^2 */
+    size_t count;
+    double sigma;      /* resolved shift */
+} sq_eigen_want;
+
+/* Dense LAPACK dsygvd path; fills out->omega2/vectors (ascending), not the residuals. */
+sq_status sq_eigen_dense(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M,
+                         const sq_eigen_want *want, sq_eigen_result *out);
+
+/* Allocate out's arrays for `count` pairs of order n (vectors left zero). */
+sq_status sq_eigen_result_alloc(sq_ctx *ctx, size_t n, size_t count, sq_eigen_result *out);
+
+/* The value of A(i, j) convention: visit every stored entry of a symmetric matrix as
+ * (i, j, v) in the upper triangle (i <= j), whatever its stype.  Returns 0 on a full
+ * (stype 0) matrix's lower entries, which are skipped. */
+static inline int sq_eigen_upper_entry(const cholmod_sparse *A, int i, int j)
+{
+    if (A->stype > 0)
+        return i <= j;
+    if (A->stype < 0)
+        return i >= j;
+    return i <= j;
+}
+
+#endif
