@@ -1,0 +1,178 @@
+/* sq_cea.h: complex eigenvalue analysis (CEA) of a braking system linearised about steady
+ * sliding, M x'' + (C + mu G) x' + (K + mu F) x = 0: real-mode reduction (as ANSYS's QRDAMP)
+ * or full-space shift-invert Arnoldi, mode tracking by MAC, critical friction by bisection. */
+#ifndef SQ_CEA_H
+#define SQ_CEA_H
+
+#include <complex.h>
+#include <stddef.h>
+#include <cholmod.h>
+
+#include "sq_config.h"
+#include "sq_core.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---- the linear system ---------------------------------------------------------------- */
+
+/* The matrices of M x'' + (C + mu G) x' + (K + mu F) x = 0, all real n x n CHOLMOD matrices
+ * with int indices, stored unsymmetric (stype 0, both triangles), packed and sorted.  C, G
+ * and F may be NULL (zero).  M must be symmetric positive definite; K should be symmetric
+ * (the reduction basis uses its symmetric part, the projection uses K itself). */
+typedef struct {
+    size_t n;              /* order (degrees of freedom) */
+    cholmod_sparse *M;     /* mass, kg */
+    cholmod_sparse *K;     /* stiffness (with contact and support springs), N/m */
+    cholmod_sparse *C;     /* viscous damping, N s/m, or NULL */
+    cholmod_sparse *F;     /* stiffness added per unit friction coefficient, N/m, or NULL */
+    cholmod_sparse *G;     /* damping added per unit friction coefficient, N s/m, or NULL */
+    cholmod_common cc;     /* the CHOLMOD workspace every matrix above belongs to */
+    /* Optional geometry for mode-shape output (3 DOFs per node, x y z order): */
+    size_t nnodes;         /* 0 when the system has no geometry */
+    double *coords;        /* 3 x nnodes, m */
+    size_t ncells;         /* hexahedral cells */
+    size_t cell_nodes;     /* nodes per cell: 8 or 20 (VTK_HEXAHEDRON / VTK_QUADRATIC_HEXAHEDRON) */
+    int *cells;            /* cell_nodes x ncells node indices */
+    int *dof_of;           /* 3 x nnodes: equation of each node's x, y, z DOF, -1 when fixed;
+                              NULL means equation = 3 node + component */
+} sq_cea_system;
+
+/* A zeroed system with CHOLMOD started (int interface). */
+sq_status sq_cea_system_create(sq_ctx *ctx, sq_cea_system **out);
+void sq_cea_system_free(sq_cea_system *sys);
+
+/* Matrix Market files of the [matrices] path; damping, friction_damping may be NULL. */
+typedef struct {
+    const char *mass, *stiffness, *damping, *friction_stiffness, *friction_damping;
+} sq_cea_matrix_files;
+
+/* Read the matrices with cholmod_read_sparse and validate them (files present, square, equal
+ * sizes, finite entries, M symmetric positive definite).  SQ_ERR_INPUT / SQ_ERR_IO with the
+ * file name in the detail. */
+sq_status sq_cea_read_matrices(sq_ctx *ctx, const sq_cea_matrix_files *files,
+                               sq_cea_system **out);
+
+/* Validate a system built in memory (same checks as sq_cea_read_matrices). */
+sq_status sq_cea_system_check(sq_ctx *ctx, sq_cea_system *sys);
+
+/* ---- analysis options ----------------------------------------------------------------- */
+
+typedef enum {
+    SQ_CEA_REDUCED, /* real modes of (sym K, M), project, dense 2N x 2N companion (QRDAMP) */
+    SQ_CEA_FULL     /* unsymmetric shift-invert Arnoldi on the full 2n state (UMFPACK+ARPACK) */
+} sq_cea_method;
+
+typedef struct {
+    double mu_start, mu_stop;  /* friction coefficient range (dimensionless), mu_stop >= mu_start */
+    size_t mu_count;           /* sweep points, >= 2 (1 allowed when mu_start == mu_stop) */
+    sq_cea_method method;      /* default SQ_CEA_REDUCED */
+    size_t modes;              /* reduced: real modes in the basis; full: complex modes
+                                  sought (default 60 / 20) */
+    double basis_fmax_hz;      /* reduced: > 0 = basis of every real mode up to this, Hz;
+                                  0 (default) = the lowest `modes` */
+    double fmin_hz, fmax_hz;   /* band of reported complex modes, Hz (0, 0 = all) */
+    double shift;              /* full: real shift of the Arnoldi iteration, 1/s (default 0:
+                                  the complex modes of smallest |s|, i.e. lowest frequency) */
+    double mac_min;            /* tracking: a MAC below this starts a new track (default 0.5) */
+    double stability_tol;      /* unstable when sigma > stability_tol |s| (default 1e-9) */
+    double mu_rtol;            /* bisection of the critical mu, relative (default 1e-6) */
+    int refine;                /* 1 (default): bisect critical mu between sweep points */
+} sq_cea_options;
+
+void sq_cea_defaults(sq_cea_options *opt);
+
+/* ---- results -------------------------------------------------------------------------- */
+
+#define SQ_CEA_TOP 3 /* dominant real modes listed per complex mode */
+
+/* One complex mode s = sigma + i omega (only omega >= 0 is kept of each conjugate pair). */
+typedef struct {
+    double sigma;              /* real part, 1/s; > 0 grows */
+    double omega;              /* imaginary part, rad/s (>= 0) */
+    double frequency_hz;       /* omega / (2 pi) */
+    double damping_ratio;      /* -sigma / |s| */
+    double effective_damping;  /* -2 sigma / |omega| (Abaqus, Nastran); NAN when omega = 0 */
+    int unstable;              /* sigma > stability_tol |s| */
+    size_t track;              /* identity across the sweep (0-based) */
+    size_t top[SQ_CEA_TOP];    /* reduced: the real modes (0-based basis index) it is made of */
+    double top_share[SQ_CEA_TOP]; /* their participation |q_j|^2 / sum |q|^2 (0..1) */
+} sq_cea_mode;
+
+typedef struct {
+    double mu;                 /* friction coefficient */
+    size_t count;              /* complex modes in the band, ascending frequency */
+    sq_cea_mode *modes;
+    double instability_index;  /* sum of the positive sigma of the modes, 1/s */
+    size_t dim;                /* length of each vector (basis size, or n for full) */
+    double complex *vectors;   /* dim x count, column-major, unit 2-norm (displacements) */
+} sq_cea_step;
+
+/* One tracked mode. */
+typedef struct {
+    double critical_mu;        /* smallest mu at which it becomes unstable; NAN when never */
+    double critical_hz;        /* its frequency there, Hz */
+    int unstable_at_start;     /* already unstable at mu_start (critical_mu = mu_start) */
+    size_t first_step, last_step; /* sweep steps it appears in */
+} sq_cea_track;
+
+typedef struct {
+    size_t n;                  /* degrees of freedom */
+    sq_cea_method method;
+    size_t nbasis;             /* reduced: real modes in the basis */
+    double *basis_hz;          /* their frequencies, Hz */
+    double *basis_residual;    /* their residuals from the eigensolver */
+    double *basis;             /* n x nbasis, M-orthonormal (owned; for mode shapes) */
+    size_t nsteps;
+    sq_cea_step *steps;
+    size_t ntracks;
+    sq_cea_track *tracks;
+    double critical_mu;        /* smallest critical mu over the tracks; NAN when none */
+    size_t critical_track;     /* which track (valid when critical_mu is not NAN) */
+    double critical_hz;        /* its frequency at onset, Hz */
+    double time_basis_s;       /* wall time of the real modal solve (reduced) */
+    double time_sweep_s;       /* wall time of the sweep and refinement */
+} sq_cea_result;
+
+/* Run the whole analysis: basis (reduced), the sweep, tracking and critical mu.
+ * result is zeroed first; free it with sq_cea_result_free whatever the status. */
+sq_status sq_cea_run(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *opt,
+                     sq_cea_result *result);
+void sq_cea_result_free(sq_cea_result *r);
+
+/* Physical displacement shape (length n, complex) of a mode of a step, normalised to a
+ * largest component of 1 (real).  Reduced results only (full-space results keep the
+ * physical vectors themselves in step->vectors). */
+sq_status sq_cea_mode_shape(sq_ctx *ctx, const sq_cea_result *r, size_t step, size_t mode,
+                            double complex *shape);
+
+/* ---- configuration -------------------------------------------------------------------- */
+
+/* Read [cea] (analysis options) from a loaded config; keys documented in docs/cea.md. */
+void sq_cea_config_options(sq_config *cfg, sq_cea_options *opt, double default_mu_stop);
+
+/* Build the system a config describes: [matrices] (Matrix Market files) or the disc-pad
+ * model ([disc], [mesh], [pad inner]/[pad outer], [contact], [support]).  Problems are
+ * recorded in cfg; returns SQ_ERR_INPUT after sq_config_finish-style checks elsewhere. */
+sq_status sq_cea_config_system(sq_ctx *ctx, sq_config *cfg, sq_cea_system **out,
+                               double *nominal_mu);
+
+/* ---- writers -------------------------------------------------------------------------- */
+
+/* CSV tables in dir: cea_modes.csv (every step and mode), cea_critical.csv (per track),
+ * cea_basis.csv (reduced); and the plots cea_frequency.png and cea_real.png (frequency and
+ * real part against mu, unstable points highlighted); svg = 1 adds .svg copies. */
+sq_status sq_cea_write_tables(sq_ctx *ctx, const char *dir, const sq_cea_result *r);
+sq_status sq_cea_write_plots(sq_ctx *ctx, const char *dir, const sq_cea_result *r, int svg);
+
+/* VTK unstructured grid (.vtu) with the complex mode shapes of the unstable modes at the
+ * step of largest instability index, each at `phases` phases of one period (point fields
+ * "mode<k>_<f>Hz_phase<deg>").  The system must have geometry. */
+sq_status sq_cea_write_vtk(sq_ctx *ctx, const char *path, const sq_cea_system *sys,
+                           const sq_cea_result *r, int phases);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,106 @@
+/* basis.c: the real-mode basis of the reduced CEA (QRDAMP-like: modes of the symmetric part
+ * of K with M, ANSYS Mechanical APDL Theory Reference, sec. 15.10.8) and the projections
+ * Kr = Phi' K Phi, Cr = Phi' C Phi, Fr = Phi' F Phi, Gr = Phi' G Phi. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cblas.h>
+
+#include "cea_impl.h"
+#include "squeal/sq_eigen.h"
+
+void sq_cea_spmm(const cholmod_sparse *A, const double *X, size_t k, double *Y)
+{
+    size_t n = A->nrow, m = A->ncol;
+    const int *Ap = A->p, *Ai = A->i;
+    const double *Ax = A->x;
+    for (size_t c = 0; c < k; c++) {
+        double *y = Y + c * n;
+        const double *x = X + c * m;
+        memset(y, 0, n * sizeof *y);
+        for (size_t j = 0; j < m; j++) {
+            double xj = x[j];
+            if (xj == 0)
+                continue;
+            for (int p = Ap[j]; p < Ap[j + 1]; p++)
+                y[Ai[p]] += Ax[p] * xj;
+        }
+    }
+}
+
+/* Phi' A Phi (N x N, column-major) into R; R zeroed when A is NULL. */
+static void project(const cholmod_sparse *A, const double *Phi, size_t n, size_t N,
+                    double *work, double *R)
+{
+    if (!A) {
+        memset(R, 0, N * N * sizeof *R);
+        return;
+    }
+    sq_cea_spmm(A, Phi, N, work);
+    cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, (int)N, (int)N, (int)n, 1.0, Phi,
+                (int)n, work, (int)n, 0.0, R, (int)N);
+}
+
+sq_status sq_cea_basis(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *opt,
+                       sq_cea_result *r, double *proj[4])
+{
+    cholmod_common *cc = &sys->cc;
+    size_t n = sys->n;
+    /* The basis comes from the symmetric part (K + K')/2: friction lives in F, but a
+     * user's K may carry round-off asymmetry. */
+    cholmod_sparse *Kt = cholmod_transpose(sys->K, 1, cc);
+    double half[2] = {0.5, 0};
+    cholmod_sparse *Ks = Kt ? cholmod_add(sys->K, Kt, half, half, 1, 1, cc) : NULL;
+    cholmod_free_sparse(&Kt, cc);
+    if (!Ks)
+        return sq_error(ctx, SQ_ERR_NOMEM, "cea: out of memory forming the symmetric part of K");
+    sq_eigen_options eo;
+    sq_eigen_defaults(&eo);
+    if (opt->basis_fmax_hz > 0) {
+        eo.fmin_hz = 0;
+        eo.fmax_hz = opt->basis_fmax_hz;
+    } else if (opt->modes >= n) {
+        /* every mode: a band that holds the whole spectrum (dense path) */
+        eo.method = SQ_EIGEN_DENSE;
+        eo.fmin_hz = 0;
+        eo.fmax_hz = 1e300;
+    } else {
+        eo.count = opt->modes;
+    }
+    sq_eigen_result eig;
+    sq_status st = sq_eigen_solve(ctx, Ks, sys->M, cc, &eo, &eig);
+    cholmod_free_sparse(&Ks, cc);
+    if (st == SQ_OK && eig.count == 0)
+        st = sq_error(ctx, SQ_ERR_INPUT, "cea: no real mode in the basis band (up to %g Hz)",
+                      opt->basis_fmax_hz);
+    if (st != SQ_OK) {
+        sq_eigen_result_free(&eig);
+        return st;
+    }
+    size_t N = eig.count;
+    r->nbasis = N;
+    r->basis = eig.vectors;
+    eig.vectors = NULL;
+    r->basis_hz = sq_calloc(ctx, N, sizeof *r->basis_hz);
+    r->basis_residual = sq_calloc(ctx, N, sizeof *r->basis_residual);
+    double *work = sq_calloc(ctx, n * N, sizeof *work);
+    for (int m = 0; m < 4; m++)
+        proj[m] = sq_calloc(ctx, N * N, sizeof(double));
+    if (!r->basis_hz || !r->basis_residual || !work || !proj[0] || !proj[1] || !proj[2] ||
+        !proj[3]) {
+        free(work);
+        sq_eigen_result_free(&eig);
+        return SQ_ERR_NOMEM;
+    }
+    for (size_t i = 0; i < N; i++) {
+        r->basis_hz[i] = sqrt(fmax(eig.omega2[i], 0)) / (2 * SQ_CEA_PI);
+        r->basis_residual[i] = eig.residual ? eig.residual[i] : NAN;
+    }
+    sq_eigen_result_free(&eig);
+    const cholmod_sparse *mats[4] = {sys->K, sys->C, sys->F, sys->G};
+    for (int m = 0; m < 4; m++)
+        project(mats[m], r->basis, n, N, work, proj[m]);
+    free(work);
+    return SQ_OK;
+}

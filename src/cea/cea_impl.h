@@ -1,0 +1,52 @@
+/* cea_impl.h: private pieces of the complex eigenvalue analysis (shared by its files). */
+#ifndef SQ_CEA_IMPL_H
+#define SQ_CEA_IMPL_H
+
+#include <complex.h>
+
+#include "squeal/sq_cea.h"
+
+/* pi (M_PI is POSIX/XSI, not C11). */
+#define SQ_CEA_PI 3.14159265358979323846
+
+/* Dense column-major Y = A X for a CHOLMOD matrix A (n x n, stype 0) and X n x k. */
+void sq_cea_spmm(const cholmod_sparse *A, const double *X, size_t k, double *Y);
+
+/* Real-mode basis into r (basis, basis_hz, basis_residual, nbasis) and the projections
+ * proj = {Kr, Cr, Fr, Gr} (nbasis x nbasis each, column-major; caller frees). */
+sq_status sq_cea_basis(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *opt,
+                       sq_cea_result *r, double *proj[4]);
+
+/* One eigensolution of the sweep, before tracking (track fields unset). */
+sq_status sq_cea_reduced_solve(sq_ctx *ctx, const double *Kr, const double *Cr,
+                               const double *Fr, const double *Gr, size_t N, double mu,
+                               const sq_cea_options *opt, sq_cea_step *out);
+
+/* Full-space solver state (opaque): UMFPACK + ARPACK dnaupd. */
+sq_status sq_cea_full_solve(sq_ctx *ctx, sq_cea_system *sys, double mu,
+                            const sq_cea_options *opt, sq_cea_step *out);
+
+/* Fill the derived fields of a mode from sigma, omega. */
+void sq_cea_mode_fill(sq_cea_mode *m, double sigma, double omega, double stability_tol);
+
+/* Sort the modes of a step by frequency (with their vectors) and drop those out of band. */
+sq_status sq_cea_step_finish(sq_ctx *ctx, sq_cea_step *s, const sq_cea_options *opt);
+
+/* Unit 2-norm with the largest component real and positive, so vectors of consecutive
+ * steps compare and shapes have a reproducible phase. */
+void sq_cea_normalise(double complex *v, size_t dim);
+
+/* |a^H b|^2 / (|a|^2 |b|^2). */
+double sq_cea_mac(const double complex *a, const double complex *b, size_t dim);
+
+/* Give every mode of `cur` a track: the greedy maximum-MAC match to `prev` (a match below
+ * opt->mac_min starts a new track, numbered from *ntracks). */
+void sq_cea_track_step(const sq_cea_step *prev, sq_cea_step *cur, double mac_min,
+                       size_t *ntracks);
+
+void sq_cea_step_free(sq_cea_step *s);
+
+/* Wall-clock seconds (monotonic). */
+double sq_cea_now(void);
+
+#endif

@@ -1,0 +1,85 @@
+/* config.c: the CEA's configuration: [cea] analysis options and the [matrices] input path
+ * (keys, units and ranges in docs/cea.md). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cea_impl.h"
+#include "squeal/sq_io.h"
+
+void sq_cea_config_options(sq_config *cfg, sq_cea_options *opt, double default_mu_stop)
+{
+    const char *sec = "cea";
+    sq_cea_defaults(opt);
+    sq_config_accept_section(cfg, sec);
+    static const char *const methods[] = {"reduced", "full", NULL};
+    int method = 0;
+    sq_config_choice(cfg, sec, "method", &method, 0, 0, methods);
+    opt->method = method == 1 ? SQ_CEA_FULL : SQ_CEA_REDUCED;
+    long modes = 0;
+    sq_config_int(cfg, sec, "modes", &modes, 0, opt->method == SQ_CEA_FULL ? 20 : 60, 1,
+                  100000);
+    opt->modes = (size_t)modes;
+    sq_config_real(cfg, sec, "basis_fmax_hz", &opt->basis_fmax_hz, SQ_NONNEGATIVE_OR(0, "Hz"));
+    sq_config_real(cfg, sec, "fmin_hz", &opt->fmin_hz, SQ_NONNEGATIVE_OR(0, "Hz"));
+    sq_config_real(cfg, sec, "fmax_hz", &opt->fmax_hz, SQ_NONNEGATIVE_OR(0, "Hz"));
+    if (opt->fmax_hz > 0 && opt->fmin_hz > opt->fmax_hz)
+        sq_config_problem(cfg, sec, "fmin_hz", "fmin_hz = %g Hz must be <= fmax_hz = %g Hz",
+                          opt->fmin_hz, opt->fmax_hz);
+    sq_config_real(cfg, sec, "mu_start", &opt->mu_start,
+                   (sq_real_spec){0, 0, 0, 10, 0, 0, ""});
+    sq_config_real(cfg, sec, "mu_stop", &opt->mu_stop,
+                   (sq_real_spec){0, default_mu_stop, 0, 10, 0, 0, ""});
+    if (opt->mu_stop < opt->mu_start)
+        sq_config_problem(cfg, sec, "mu_stop", "mu_stop = %g must be >= mu_start = %g",
+                          opt->mu_stop, opt->mu_start);
+    long count = 0;
+    sq_config_int(cfg, sec, "mu_count", &count, 0, 51, 2, 1000000);
+    opt->mu_count = (size_t)count;
+    sq_config_real(cfg, sec, "shift", &opt->shift, SQ_ANY_OR(0, "1/s"));
+    sq_config_real(cfg, sec, "mac_min", &opt->mac_min,
+                   (sq_real_spec){0, 0.5, 0, 1, 1, 0, ""});
+    sq_config_real(cfg, sec, "stability_tol", &opt->stability_tol,
+                   (sq_real_spec){0, 1e-9, 0, 1e-2, 0, 0, ""});
+    sq_config_real(cfg, sec, "mu_rtol", &opt->mu_rtol,
+                   (sq_real_spec){0, 1e-6, 1e-14, 0.1, 0, 0, ""});
+    sq_config_bool(cfg, sec, "refine", &opt->refine, 0, 1);
+}
+
+/* A file key's path: relative names are relative to the config file's directory. */
+static char *file_key(sq_config *cfg, const char *key, int required)
+{
+    const char *v = NULL;
+    if (sq_config_string(cfg, "matrices", key, &v, required, NULL) <= 0 || !v || !*v)
+        return NULL;
+    if (v[0] == '/')
+        return sq_strdup(v);
+    return sq_path_join(sq_config_dir(cfg), v);
+}
+
+sq_status sq_cea_config_system(sq_ctx *ctx, sq_config *cfg, sq_cea_system **out,
+                               double *nominal_mu)
+{
+    *out = NULL;
+    *nominal_mu = 0.5;
+    if (!sq_config_has_section(cfg, "matrices")) {
+        sq_config_problem(cfg, "matrices", NULL,
+                          "no model: give a [matrices] section (Matrix Market files mass, "
+                          "stiffness, friction_stiffness, ...)");
+        return SQ_ERR_INPUT;
+    }
+    size_t before = sq_config_problem_count(cfg);
+    char *paths[5] = {file_key(cfg, "mass", 1), file_key(cfg, "stiffness", 1),
+                      file_key(cfg, "damping", 0), file_key(cfg, "friction_stiffness", 0),
+                      file_key(cfg, "friction_damping", 0)};
+    sq_status st = SQ_ERR_INPUT;
+    if (sq_config_problem_count(cfg) == before) {
+        sq_cea_matrix_files files = {paths[0], paths[1], paths[2], paths[3], paths[4]};
+        st = sq_cea_read_matrices(ctx, &files, out);
+        if (st != SQ_OK)
+            sq_error_append(ctx, "(from [matrices] in %s)", sq_config_path(cfg));
+    }
+    for (int i = 0; i < 5; i++)
+        free(paths[i]);
+    return st;
+}

@@ -1,0 +1,274 @@
+/* run.c: the CEA friction sweep: one complex eigensolution per mu, MAC tracking between
+ * consecutive steps, and the critical friction of every track refined by bisection between
+ * the last stable and the first unstable sweep point. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cea_impl.h"
+
+void sq_cea_defaults(sq_cea_options *opt)
+{
+    memset(opt, 0, sizeof *opt);
+    opt->mu_start = 0;
+    opt->mu_stop = 0.5;
+    opt->mu_count = 51;
+    opt->method = SQ_CEA_REDUCED;
+    opt->modes = 60;
+    opt->shift = 0;
+    opt->mac_min = 0.5;
+    opt->stability_tol = 1e-9;
+    opt->mu_rtol = 1e-6;
+    opt->refine = 1;
+}
+
+void sq_cea_result_free(sq_cea_result *r)
+{
+    if (!r)
+        return;
+    for (size_t k = 0; k < r->nsteps; k++)
+        sq_cea_step_free(&r->steps[k]);
+    free(r->steps);
+    free(r->tracks);
+    free(r->basis);
+    free(r->basis_hz);
+    free(r->basis_residual);
+    memset(r, 0, sizeof *r);
+}
+
+/* What one solve needs: the system (full) or the projections (reduced). */
+typedef struct {
+    sq_cea_system *sys;
+    const sq_cea_options *opt;
+    double *proj[4]; /* Kr, Cr, Fr, Gr */
+    size_t N;
+} solver;
+
+static sq_status solve_at(sq_ctx *ctx, solver *s, double mu, sq_cea_step *out)
+{
+    if (s->opt->method == SQ_CEA_FULL)
+        return sq_cea_full_solve(ctx, s->sys, mu, s->opt, out);
+    return sq_cea_reduced_solve(ctx, s->proj[0], s->sys->C ? s->proj[1] : NULL,
+                                s->sys->F ? s->proj[2] : NULL, s->sys->G ? s->proj[3] : NULL,
+                                s->N, mu, s->opt, out);
+}
+
+static sq_status check_options(sq_ctx *ctx, const sq_cea_options *o)
+{
+    if (!(isfinite(o->mu_start) && isfinite(o->mu_stop) && o->mu_stop >= o->mu_start))
+        return sq_error(ctx, SQ_ERR_INPUT, "cea: friction range %g to %g: need finite "
+                        "mu_start <= mu_stop", o->mu_start, o->mu_stop);
+    if (o->mu_count < 2 && !(o->mu_count == 1 && o->mu_start == o->mu_stop))
+        return sq_error(ctx, SQ_ERR_INPUT, "cea: a friction sweep needs COUNT >= 2 points "
+                        "(got %zu)", o->mu_count);
+    if (o->modes < 1)
+        return sq_error(ctx, SQ_ERR_INPUT, "cea: modes must be >= 1");
+    if (!(o->mac_min > 0 && o->mac_min <= 1))
+        return sq_error(ctx, SQ_ERR_INPUT, "cea: mac_min must be in (0, 1] (got %g)",
+                        o->mac_min);
+    if (!(o->mu_rtol > 0 && o->mu_rtol < 1))
+        return sq_error(ctx, SQ_ERR_INPUT, "cea: mu_rtol must be in (0, 1)");
+    return SQ_OK;
+}
+
+/* The unstable mode of step s whose shape matches ref best (MAC >= mac_min), or -1. */
+static long unstable_match(const sq_cea_step *s, const double complex *ref, double mac_min)
+{
+    long best = -1;
+    double best_mac = mac_min;
+    for (size_t j = 0; j < s->count; j++) {
+        if (!s->modes[j].unstable)
+            continue;
+        double m = sq_cea_mac(ref, s->vectors + j * s->dim, s->dim);
+        if (m >= best_mac) {
+            best_mac = m;
+            best = (long)j;
+        }
+    }
+    return best;
+}
+
+/* Bisect the onset of instability of the mode `ref` (unstable at hi, its frequency hz)
+ * in (lo, hi]: a midpoint is unstable when one of its unstable modes matches the current
+ * reference shape.  Near a coalescence both merging modes match, which is what makes the
+ * test robust. */
+static sq_status bisect(sq_ctx *ctx, solver *s, double lo, double hi,
+                        const double complex *ref0, size_t dim, double hz, double *mu_c,
+                        double *hz_c)
+{
+    double complex *ref = sq_calloc(ctx, dim, sizeof *ref);
+    if (!ref)
+        return SQ_ERR_NOMEM;
+    memcpy(ref, ref0, dim * sizeof *ref);
+    sq_status st = SQ_OK;
+    for (int it = 0; it < 200 && hi - lo > s->opt->mu_rtol * fabs(hi); it++) {
+        double mid = 0.5 * (lo + hi);
+        sq_cea_step step;
+        st = solve_at(ctx, s, mid, &step);
+        if (st != SQ_OK)
+            break;
+        long j = unstable_match(&step, ref, s->opt->mac_min);
+        if (j >= 0) {
+            hi = mid;
+            hz = step.modes[j].frequency_hz;
+            memcpy(ref, step.vectors + (size_t)j * dim, dim * sizeof *ref);
+        } else {
+            lo = mid;
+        }
+        sq_cea_step_free(&step);
+    }
+    free(ref);
+    *mu_c = 0.5 * (lo + hi);
+    *hz_c = hz;
+    return st;
+}
+
+/* Make room for tracks up to `count`. */
+static sq_status grow_tracks(sq_ctx *ctx, sq_cea_result *r, size_t count, size_t *cap)
+{
+    if (count <= *cap)
+        return SQ_OK;
+    size_t nc = *cap ? *cap : 16;
+    while (nc < count)
+        nc *= 2;
+    sq_cea_track *t = realloc(r->tracks, nc * sizeof *t);
+    if (!t)
+        return sq_error(ctx, SQ_ERR_NOMEM, "cea: out of memory for mode tracks");
+    for (size_t i = *cap; i < nc; i++)
+        t[i] = (sq_cea_track){NAN, NAN, 0, (size_t)-1, 0};
+    r->tracks = t;
+    *cap = nc;
+    return SQ_OK;
+}
+
+/* Onsets of instability at step k: bisect each track that is unstable for the first time. */
+static sq_status onsets(sq_ctx *ctx, solver *s, sq_cea_result *r, size_t k)
+{
+    const sq_cea_step *step = &r->steps[k];
+    for (size_t j = 0; j < step->count; j++) {
+        const sq_cea_mode *m = &step->modes[j];
+        sq_cea_track *t = &r->tracks[m->track];
+        if (!m->unstable || !isnan(t->critical_mu))
+            continue;
+        if (k == 0) {
+            t->critical_mu = step->mu;
+            t->critical_hz = m->frequency_hz;
+            t->unstable_at_start = 1;
+            continue;
+        }
+        double lo = r->steps[k - 1].mu;
+        if (!s->opt->refine) {
+            t->critical_mu = step->mu;
+            t->critical_hz = m->frequency_hz;
+            continue;
+        }
+        sq_status st = bisect(ctx, s, lo, step->mu, step->vectors + j * step->dim, step->dim,
+                              m->frequency_hz, &t->critical_mu, &t->critical_hz);
+        if (st != SQ_OK)
+            return st;
+    }
+    return SQ_OK;
+}
+
+sq_status sq_cea_run(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *opt,
+                     sq_cea_result *r)
+{
+    memset(r, 0, sizeof *r);
+    r->critical_mu = NAN;
+    r->critical_hz = NAN;
+    sq_status st = check_options(ctx, opt);
+    if (st != SQ_OK)
+        return st;
+    r->n = sys->n;
+    r->method = opt->method;
+    solver s = {sys, opt, {NULL, NULL, NULL, NULL}, 0};
+    double t0 = sq_cea_now();
+    if (opt->method == SQ_CEA_REDUCED) {
+        st = sq_progress(ctx, 0, "cea: real modes");
+        if (st == SQ_OK)
+            st = sq_cea_basis(ctx, sys, opt, r, s.proj);
+        s.N = r->nbasis;
+    }
+    double t1 = sq_cea_now();
+    r->time_basis_s = t1 - t0;
+    if (st == SQ_OK) {
+        r->steps = sq_calloc(ctx, opt->mu_count, sizeof *r->steps);
+        if (!r->steps)
+            st = SQ_ERR_NOMEM;
+    }
+    size_t cap = 0;
+    /* Full-space vectors are n long: keep them all only while that stays modest, else only
+     * the previous step's (for tracking). */
+    int keep_all = opt->method == SQ_CEA_REDUCED ||
+                   (double)sys->n * (double)opt->modes * (double)opt->mu_count * 16.0 < 256e6;
+    for (size_t k = 0; st == SQ_OK && k < opt->mu_count; k++) {
+        double mu = opt->mu_count > 1 ? opt->mu_start + (opt->mu_stop - opt->mu_start) *
+                                                          (double)k / (double)(opt->mu_count - 1)
+                                      : opt->mu_start;
+        if (k + 1 == opt->mu_count)
+            mu = opt->mu_stop; /* exact end point */
+        st = solve_at(ctx, &s, mu, &r->steps[k]);
+        if (st != SQ_OK)
+            break;
+        r->nsteps = k + 1;
+        sq_cea_track_step(k ? &r->steps[k - 1] : NULL, &r->steps[k], opt->mac_min,
+                          &r->ntracks);
+        st = grow_tracks(ctx, r, r->ntracks, &cap);
+        if (st != SQ_OK)
+            break;
+        for (size_t j = 0; j < r->steps[k].count; j++) {
+            sq_cea_track *t = &r->tracks[r->steps[k].modes[j].track];
+            if (t->first_step == (size_t)-1)
+                t->first_step = k;
+            t->last_step = k;
+        }
+        st = onsets(ctx, &s, r, k);
+        if (!keep_all && k >= 1) {
+            free(r->steps[k - 1].vectors);
+            r->steps[k - 1].vectors = NULL;
+        }
+        if (st == SQ_OK)
+            st = sq_progress(ctx, (double)(k + 1) / (double)opt->mu_count, "cea: sweep");
+    }
+    for (size_t t = 0; t < r->ntracks; t++)
+        if (!isnan(r->tracks[t].critical_mu) &&
+            (isnan(r->critical_mu) || r->tracks[t].critical_mu < r->critical_mu)) {
+            r->critical_mu = r->tracks[t].critical_mu;
+            r->critical_hz = r->tracks[t].critical_hz;
+            r->critical_track = t;
+        }
+    r->time_sweep_s = sq_cea_now() - t1;
+    for (int m = 0; m < 4; m++)
+        free(s.proj[m]);
+    return st;
+}
+
+sq_status sq_cea_mode_shape(sq_ctx *ctx, const sq_cea_result *r, size_t step, size_t mode,
+                            double complex *shape)
+{
+    if (step >= r->nsteps || mode >= r->steps[step].count || !r->steps[step].vectors)
+        return sq_error(ctx, SQ_ERR_INPUT, "cea: no mode %zu at step %zu", mode, step);
+    const sq_cea_step *s = &r->steps[step];
+    const double complex *q = s->vectors + mode * s->dim;
+    if (r->method == SQ_CEA_FULL) {
+        memcpy(shape, q, r->n * sizeof *shape);
+    } else {
+        for (size_t i = 0; i < r->n; i++) {
+            double complex v = 0;
+            for (size_t j = 0; j < r->nbasis; j++)
+                v += r->basis[i + j * r->n] * q[j];
+            shape[i] = v;
+        }
+    }
+    double big = 0;
+    size_t at = 0;
+    for (size_t i = 0; i < r->n; i++)
+        if (cabs(shape[i]) > big)
+            big = cabs(shape[i]), at = i;
+    if (big > 0) {
+        double complex rot = conj(shape[at]) / (big * big);
+        for (size_t i = 0; i < r->n; i++)
+            shape[i] *= rot;
+    }
+    return SQ_OK;
+}

@@ -1,0 +1,195 @@
+/* system.c: the CEA system M x'' + (C + mu G) x' + (K + mu F) x = 0: Matrix Market input
+ * (cholmod_read_sparse) and validation (shapes, finite values, M symmetric positive definite). */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cea_impl.h"
+
+sq_status sq_cea_system_create(sq_ctx *ctx, sq_cea_system **out)
+{
+    *out = NULL;
+    sq_cea_system *sys = sq_calloc(ctx, 1, sizeof *sys);
+    if (!sys)
+        return SQ_ERR_NOMEM;
+    cholmod_start(&sys->cc);
+    sys->cc.print = 0; /* the library never prints; errors come back through cc.status */
+    sys->cc.error_handler = NULL;
+    *out = sys;
+    return SQ_OK;
+}
+
+void sq_cea_system_free(sq_cea_system *sys)
+{
+    if (!sys)
+        return;
+    cholmod_sparse **mats[] = {&sys->M, &sys->K, &sys->C, &sys->F, &sys->G};
+    for (size_t i = 0; i < sizeof mats / sizeof mats[0]; i++)
+        cholmod_free_sparse(mats[i], &sys->cc);
+    cholmod_finish(&sys->cc);
+    free(sys->coords);
+    free(sys->cells);
+    free(sys->dof_of);
+    free(sys);
+}
+
+/* Full (stype 0), packed, sorted copy of A, replacing A. */
+static int make_full(cholmod_sparse **A, cholmod_common *cc)
+{
+    cholmod_sparse *B = cholmod_copy(*A, 0, 1, cc);
+    if (!B)
+        return 0;
+    cholmod_free_sparse(A, cc);
+    cholmod_sort(B, cc);
+    *A = B;
+    return 1;
+}
+
+static sq_status read_one(sq_ctx *ctx, const char *path, const char *what, cholmod_sparse **A,
+                          cholmod_common *cc)
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return sq_error(ctx, SQ_ERR_IO, "%s: cannot open %s matrix: %s", path, what,
+                        strerror(errno));
+    *A = cholmod_read_sparse(f, cc);
+    fclose(f);
+    if (!*A)
+        return sq_error(ctx, SQ_ERR_INPUT,
+                        "%s: not a readable Matrix Market sparse matrix (%s matrix; CHOLMOD "
+                        "status %d)", path, what, cc->status);
+    if ((*A)->xtype != CHOLMOD_REAL)
+        return sq_error(ctx, SQ_ERR_INPUT, "%s: the %s matrix must be real (not pattern or "
+                        "complex)", path, what);
+    if (!make_full(A, cc))
+        return sq_error(ctx, SQ_ERR_NOMEM, "%s: out of memory converting the %s matrix",
+                        path, what);
+    return SQ_OK;
+}
+
+sq_status sq_cea_read_matrices(sq_ctx *ctx, const sq_cea_matrix_files *files,
+                               sq_cea_system **out)
+{
+    *out = NULL;
+    sq_cea_system *sys;
+    sq_status st = sq_cea_system_create(ctx, &sys);
+    if (st != SQ_OK)
+        return st;
+    struct {
+        const char *path, *what;
+        cholmod_sparse **A;
+    } list[] = {
+        {files->mass, "mass", &sys->M},
+        {files->stiffness, "stiffness", &sys->K},
+        {files->damping, "damping", &sys->C},
+        {files->friction_stiffness, "friction stiffness", &sys->F},
+        {files->friction_damping, "friction damping", &sys->G},
+    };
+    for (size_t i = 0; i < sizeof list / sizeof list[0] && st == SQ_OK; i++)
+        if (list[i].path)
+            st = read_one(ctx, list[i].path, list[i].what, list[i].A, &sys->cc);
+    if (st == SQ_OK && (!sys->M || !sys->K))
+        st = sq_error(ctx, SQ_ERR_INPUT, "cea: the mass and stiffness matrices are required");
+    if (st == SQ_OK) {
+        const char *paths[] = {files->mass, files->stiffness, files->damping,
+                               files->friction_stiffness, files->friction_damping};
+        st = sq_cea_system_check(ctx, sys);
+        /* Name the files in the message: the check itself only knows the matrix names. */
+        if (st != SQ_OK)
+            sq_error_append(ctx, "(files: mass %s, stiffness %s%s%s%s%s%s%s)", paths[0],
+                            paths[1], paths[2] ? ", damping " : "", paths[2] ? paths[2] : "",
+                            paths[3] ? ", friction_stiffness " : "", paths[3] ? paths[3] : "",
+                            paths[4] ? ", friction_damping " : "", paths[4] ? paths[4] : "");
+    }
+    if (st != SQ_OK) {
+        sq_cea_system_free(sys);
+        return st;
+    }
+    *out = sys;
+    return SQ_OK;
+}
+
+/* Largest |A - A^T| entry relative to the largest |A| entry. */
+static double asymmetry(cholmod_sparse *A, cholmod_common *cc)
+{
+    cholmod_sparse *At = cholmod_transpose(A, 1, cc);
+    if (!At)
+        return NAN;
+    double one[2] = {1, 0}, minus[2] = {-1, 0};
+    cholmod_sparse *D = cholmod_add(A, At, one, minus, 1, 1, cc);
+    double a = cholmod_norm_sparse(A, 0, cc);
+    double d = D ? cholmod_norm_sparse(D, 0, cc) : NAN;
+    cholmod_free_sparse(&At, cc);
+    cholmod_free_sparse(&D, cc);
+    return a > 0 ? d / a : d;
+}
+
+sq_status sq_cea_system_check(sq_ctx *ctx, sq_cea_system *sys)
+{
+    cholmod_common *cc = &sys->cc;
+    struct {
+        const char *what;
+        cholmod_sparse *A;
+    } list[] = {{"mass", sys->M}, {"stiffness", sys->K}, {"damping", sys->C},
+                {"friction stiffness", sys->F}, {"friction damping", sys->G}};
+    if (!sys->M || !sys->K)
+        return sq_error(ctx, SQ_ERR_INPUT, "cea: the mass and stiffness matrices are required");
+    sys->n = sys->M->nrow;
+    for (size_t m = 0; m < sizeof list / sizeof list[0]; m++) {
+        cholmod_sparse *A = list[m].A;
+        if (!A)
+            continue;
+        if (A->nrow != A->ncol)
+            return sq_error(ctx, SQ_ERR_INPUT, "cea: the %s matrix is not square (%zu x %zu)",
+                            list[m].what, A->nrow, A->ncol);
+        if (A->nrow != sys->n)
+            return sq_error(ctx, SQ_ERR_INPUT,
+                            "cea: the %s matrix is %zu x %zu but the mass matrix is %zu x %zu",
+                            list[m].what, A->nrow, A->ncol, sys->n, sys->n);
+        if (A->stype != 0 || A->itype != CHOLMOD_INT || A->xtype != CHOLMOD_REAL || !A->packed)
+            return sq_error(ctx, SQ_ERR_INPUT, "cea: the %s matrix must be real, int-indexed, "
+                            "packed and stored unsymmetric (stype 0)", list[m].what);
+        const int *Ap = A->p, *Ai = A->i;
+        const double *Ax = A->x;
+        for (size_t j = 0; j < A->ncol; j++)
+            for (int k = Ap[j]; k < Ap[j + 1]; k++)
+                if (!isfinite(Ax[k]))
+                    return sq_error(ctx, SQ_ERR_INPUT,
+                                    "cea: the %s matrix has a non-finite entry (%g) at row %d, "
+                                    "column %zu (1-based)", list[m].what, Ax[k], Ai[k] + 1,
+                                    j + 1);
+    }
+    if (sys->n == 0)
+        return sq_error(ctx, SQ_ERR_INPUT, "cea: the matrices are empty (0 x 0)");
+    double asym = asymmetry(sys->M, cc);
+    if (!(asym <= 1e-10))
+        return sq_error(ctx, SQ_ERR_INPUT,
+                        "cea: the mass matrix is not symmetric (max |M - M^T| / max |M| = %.3g)",
+                        asym);
+    /* Positive definiteness: a Cholesky factorisation of the upper triangle succeeds. */
+    cholmod_sparse *Mu = cholmod_copy(sys->M, 1, 1, cc);
+    if (!Mu)
+        return sq_error(ctx, SQ_ERR_NOMEM, "cea: out of memory checking the mass matrix");
+    int final_ll = cc->final_ll, supernodal = cc->supernodal;
+    cc->supernodal = CHOLMOD_SIMPLICIAL;
+    cholmod_factor *L = cholmod_analyze(Mu, cc);
+    int ok = L && cholmod_factorize(Mu, L, cc) && cc->status == CHOLMOD_OK &&
+             L->minor == sys->n;
+    size_t minor = L ? L->minor : 0;
+    cholmod_free_factor(&L, cc);
+    cholmod_free_sparse(&Mu, cc);
+    cc->final_ll = final_ll;
+    cc->supernodal = supernodal;
+    if (!ok)
+        return sq_error(ctx, SQ_ERR_INPUT,
+                        "cea: the mass matrix is not positive definite (Cholesky fails at "
+                        "column %zu of %zu)", minor + 1, sys->n);
+    double kasym = asymmetry(sys->K, cc);
+    if (kasym > 1e-10)
+        sq_log(ctx, SQ_LOG_WARNING,
+               "cea: the stiffness matrix is not symmetric (max |K - K^T| / max |K| = %.3g); "
+               "the real-mode basis uses its symmetric part", kasym);
+    return SQ_OK;
+}
