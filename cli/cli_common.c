@@ -1,0 +1,129 @@
+/* cli_common.c: helpers every subcommand shares: options, configuration with --set,
+ * messages and exit codes, output paths and JSON printing. */
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "squeal/sq_io.h"
+
+const char *sq_cli_opt(const sq_cli *cli, const char *name)
+{
+    for (int i = cli->nopts; i-- > 0;)
+        if (strcmp(cli->opt_names[i], name) == 0)
+            return cli->opt_values[i];
+    return NULL;
+}
+
+const char *sq_cli_opt_nth(const sq_cli *cli, const char *name, int nth)
+{
+    for (int i = 0; i < cli->nopts; i++)
+        if (strcmp(cli->opt_names[i], name) == 0 && nth-- == 0)
+            return cli->opt_values[i];
+    return NULL;
+}
+
+int sq_cli_usage_error(sq_cli *cli, const char *fmt, ...)
+{
+    fprintf(stderr, "squeal %s: ", cli->command->name);
+    va_list ap;
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fprintf(stderr, "\n");
+    return 2;
+}
+
+int sq_cli_opt_long(sq_cli *cli, const char *name, long lo, long hi, long *out)
+{
+    const char *v = sq_cli_opt(cli, name);
+    if (!v)
+        return 0;
+    char *end;
+    errno = 0;
+    long x = strtol(v, &end, 10);
+    if (end == v || *end || errno || x < lo || x > hi) {
+        sq_cli_usage_error(cli, "--%s %s: expected an integer in [%ld, %ld]", name, v, lo, hi);
+        return -1;
+    }
+    *out = x;
+    return 1;
+}
+
+int sq_cli_opt_real(sq_cli *cli, const char *name, double lo, double hi, double *out)
+{
+    const char *v = sq_cli_opt(cli, name);
+    if (!v)
+        return 0;
+    char *end;
+    double x = strtod(v, &end);
+    if (end == v || *end || !isfinite(x) || x < lo || x > hi) {
+        sq_cli_usage_error(cli, "--%s %s: expected a number in [%g, %g]", name, v, lo, hi);
+        return -1;
+    }
+    *out = x;
+    return 1;
+}
+
+int sq_cli_fail(sq_cli *cli, sq_status status)
+{
+    if (status == SQ_OK)
+        return 0;
+    const char *detail = sq_ctx_last_error(cli->ctx);
+    fprintf(stderr, "squeal %s: error: %s%s%s\n", cli->command->name, sq_strerror(status),
+            *detail ? "\n" : "", detail);
+    return sq_status_exit_code(status);
+}
+
+int sq_cli_load_config(sq_cli *cli, const char *path)
+{
+    sq_status s = sq_config_load(cli->ctx, path, &cli->cfg);
+    if (s != SQ_OK)
+        return sq_cli_fail(cli, s);
+    for (int i = 0; i < cli->nsets; i++) {
+        s = sq_config_set(cli->ctx, cli->cfg, cli->sets[i]);
+        if (s != SQ_OK)
+            return sq_cli_fail(cli, s);
+    }
+    return 0;
+}
+
+int sq_cli_finish_config(sq_cli *cli)
+{
+    return sq_cli_fail(cli, sq_config_finish(cli->ctx, cli->cfg));
+}
+
+char *sq_cli_out_path(sq_cli *cli, const char *name)
+{
+    if (!cli->out_dir)
+        return NULL;
+    if (sq_make_dirs(cli->ctx, cli->out_dir) != SQ_OK)
+        return NULL;
+    return sq_path_join(cli->out_dir, name);
+}
+
+int sq_cli_print_json(sq_cli *cli, cJSON *doc)
+{
+    (void)cli;
+    char *text = cJSON_Print(doc);
+    cJSON_Delete(doc);
+    if (!text) {
+        fprintf(stderr, "squeal: out of memory printing JSON\n");
+        return 1;
+    }
+    printf("%s\n", text);
+    cJSON_free(text);
+    return 0;
+}
+
+cJSON *sq_cli_json_number(cJSON *object, const char *key, double value)
+{
+    if (!isfinite(value))
+        return cJSON_AddNullToObject(object, key);
+    return cJSON_AddNumberToObject(object, key, value);
+}
+
+int sq_cli_human(const sq_cli *cli) { return !cli->json && !cli->quiet; }

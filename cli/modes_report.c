@@ -1,0 +1,82 @@
+/* modes_report.c: the table, JSON and CSV of a list of plate modes (analytic and FD). */
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "cli.h"
+#include "squeal/sq_io.h"
+
+static cJSON *mode_json(const sq_plate_mode *m)
+{
+    cJSON *o = cJSON_CreateObject();
+    sq_cli_json_number(o, "frequency_hz", m->frequency_hz);
+    cJSON_AddNumberToObject(o, "nodal_diameters", m->nodal_diameters);
+    cJSON_AddNumberToObject(o, "nodal_circles", m->nodal_circles);
+    sq_cli_json_number(o, "lambda2", m->lambda2);
+    cJSON_AddNumberToObject(o, "multiplicity", m->multiplicity);
+    return o;
+}
+
+static int write_csv(sq_cli *cli, const sq_plate_modes *modes)
+{
+    char *path = sq_cli_out_path(cli, "modes.csv");
+    if (!path)
+        return sq_cli_fail(cli, SQ_ERR_IO);
+    static const char *const header[] = {"mode", "frequency_hz", "nodal_diameters",
+                                         "nodal_circles", "lambda2", "multiplicity"};
+    double *data = calloc(modes->count ? modes->count * 6 : 1, sizeof *data);
+    if (!data) {
+        free(path);
+        return sq_cli_fail(cli, SQ_ERR_NOMEM);
+    }
+    for (size_t i = 0; i < modes->count; i++) {
+        const sq_plate_mode *m = &modes->modes[i];
+        double row[6] = {(double)(i + 1), m->frequency_hz, m->nodal_diameters, m->nodal_circles,
+                         m->lambda2, m->multiplicity};
+        for (int j = 0; j < 6; j++)
+            data[i * 6 + j] = row[j];
+    }
+    sq_table t = {modes->count, 6, header, data};
+    sq_status s = sq_csv_write(cli->ctx, path, &t,
+                               "natural modes; lambda2 = omega a^2 sqrt(rho h / D); modes with "
+                               "nodal diameters > 0 are double (sine and cosine), listed once");
+    free(data);
+    free(path);
+    return sq_cli_fail(cli, s);
+}
+
+int sq_cli_report_plate_modes(sq_cli *cli, const char *method, const char *title,
+                              const sq_plate_modes *modes)
+{
+    if (cli->out_dir) {
+        int code = write_csv(cli, modes);
+        if (code)
+            return code;
+    }
+    if (cli->json) {
+        cJSON *doc = cJSON_CreateObject();
+        cJSON_AddStringToObject(doc, "method", method);
+        cJSON *list = cJSON_AddArrayToObject(doc, "modes");
+        for (size_t i = 0; i < modes->count; i++)
+            cJSON_AddItemToArray(list, mode_json(&modes->modes[i]));
+        cJSON *rigid = cJSON_AddArrayToObject(doc, "rigid_body_modes");
+        for (size_t i = 0; i < modes->rigid_count; i++)
+            cJSON_AddItemToArray(rigid, mode_json(&modes->rigid[i]));
+        return sq_cli_print_json(cli, doc);
+    }
+    if (!sq_cli_human(cli))
+        return 0;
+    printf("%s\n\n", title);
+    printf("%5s %14s %4s %4s %12s %5s\n", "mode", "frequency_hz", "n", "s", "lambda2", "mult");
+    for (size_t i = 0; i < modes->count; i++) {
+        const sq_plate_mode *m = &modes->modes[i];
+        printf("%5zu %14.2f %4d %4d %12.5f %5d\n", i + 1, m->frequency_hz, m->nodal_diameters,
+               m->nodal_circles, m->lambda2, m->multiplicity);
+    }
+    for (size_t i = 0; i < modes->rigid_count; i++)
+        printf("rigid-body mode: n = %d (%s), multiplicity %d, 0 Hz\n",
+               modes->rigid[i].nodal_diameters,
+               modes->rigid[i].nodal_diameters == 0 ? "translation" : "tilt",
+               modes->rigid[i].multiplicity);
+    printf("\nn = nodal diameters, s = nodal circles; n > 0 modes are double (mult 2).\n");
+    return 0;
+}

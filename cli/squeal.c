@@ -1,0 +1,208 @@
+/* squeal.c: the command-line tool: finds the subcommand, parses the options every command
+ * shares (--set, --json, --out, --quiet, --svg, --threads, --help), and runs it. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+
+static void print_overview(FILE *fp)
+{
+    fprintf(fp, "squeal %s: disc-brake squeal prediction\n\n"
+                "usage: squeal <command> CONFIG [options]\n\ncommands:\n", SQ_VERSION);
+    for (int i = 0; sq_cli_commands[i]; i++)
+        fprintf(fp, "  %-11s %s\n", sq_cli_commands[i]->name, sq_cli_commands[i]->summary);
+    fprintf(fp, "\n'squeal <command> --help' describes a command; 'squeal --version' prints the version.\n");
+}
+
+static void print_command_help(const sq_cli_command *c)
+{
+    printf("usage: squeal %s %s\n\n%s\n\noptions:\n", c->name, c->usage, c->summary);
+    if (c->description)
+        printf("%s\n\n", c->description);
+    for (const sq_cli_option *o = c->options; o && o->name; o++) {
+        char lhs[64];
+        snprintf(lhs, sizeof lhs, "--%s%s", o->name, o->takes_value ? " VALUE" : "");
+        printf("  %-24s %s%s\n", lhs, o->help, o->repeatable ? " (repeatable)" : "");
+    }
+    printf("  %-24s %s\n", "--set SECTION.KEY=VALUE", "override a configuration value (repeatable)");
+    printf("  %-24s %s\n", "--json", "print one JSON document on stdout");
+    printf("  %-24s %s\n", "--out DIR", "write CSV files and plots into DIR");
+    printf("  %-24s %s\n", "--svg", "write plots as SVG besides PNG");
+    printf("  %-24s %s\n", "--threads N", "threads for parallel work (default: all cores)");
+    printf("  %-24s %s\n", "--quiet", "no table, no progress bar");
+    printf("  %-24s %s\n", "--help", "this text");
+    printf("\nexit status: 0 success, 1 numerical failure, 2 bad input or usage\n");
+}
+
+static const sq_cli_option *find_option(const sq_cli_command *c, const char *name)
+{
+    for (const sq_cli_option *o = c->options; o && o->name; o++)
+        if (strcmp(o->name, name) == 0)
+            return o;
+    return NULL;
+}
+
+/* Split "--name=value" or take the next argument.  Returns -1 on a missing value. */
+static int option_value(int argc, char **argv, int *i, char *name, size_t size, const char **value)
+{
+    const char *arg = argv[*i] + 2;
+    const char *eq = strchr(arg, '=');
+    size_t n = eq ? (size_t)(eq - arg) : strlen(arg);
+    if (n >= size)
+        n = size - 1;
+    memcpy(name, arg, n);
+    name[n] = '\0';
+    if (eq) {
+        *value = eq + 1;
+        return 1;
+    }
+    *value = NULL;
+    return 0;
+    (void)argc;
+}
+
+static int needs_value(int argc, char **argv, int *i, const char **value)
+{
+    if (*value)
+        return 1;
+    if (*i + 1 >= argc)
+        return 0;
+    *value = argv[++*i];
+    return 1;
+}
+
+static int parse(sq_cli *cli, int argc, char **argv)
+{
+    const sq_cli_command *c = cli->command;
+    for (int i = 2; i < argc; i++) {
+        const char *arg = argv[i];
+        if (strncmp(arg, "--", 2) != 0 || arg[2] == '\0') {
+            cli->args[cli->nargs++] = argv[i];
+            continue;
+        }
+        char name[64];
+        const char *value;
+        option_value(argc, argv, &i, name, sizeof name, &value);
+        if (strcmp(name, "help") == 0) {
+            print_command_help(c);
+            return 1;
+        }
+        if (strcmp(name, "json") == 0 || strcmp(name, "quiet") == 0 || strcmp(name, "svg") == 0) {
+            if (value)
+                return sq_cli_usage_error(cli, "--%s takes no value", name);
+            *(strcmp(name, "json") == 0 ? &cli->json : strcmp(name, "quiet") == 0 ? &cli->quiet : &cli->svg) = 1;
+            continue;
+        }
+        if (strcmp(name, "set") == 0 || strcmp(name, "out") == 0 || strcmp(name, "threads") == 0) {
+            if (!needs_value(argc, argv, &i, &value))
+                return sq_cli_usage_error(cli, "--%s needs a value", name);
+            if (name[0] == 's')
+                cli->sets[cli->nsets++] = (char *)value;
+            else if (name[0] == 'o')
+                cli->out_dir = value;
+            else {
+                char *end;
+                long t = strtol(value, &end, 10);
+                if (*end || t < 1 || t > 1024)
+                    return sq_cli_usage_error(cli, "--threads %s: expected an integer in [1, 1024]", value);
+                cli->threads = (int)t;
+            }
+            continue;
+        }
+        const sq_cli_option *o = find_option(c, name);
+        if (!o)
+            return sq_cli_usage_error(cli, "unknown option --%s (see 'squeal %s --help')", name, c->name);
+        if (o->takes_value && !needs_value(argc, argv, &i, &value))
+            return sq_cli_usage_error(cli, "--%s needs a value", name);
+        if (!o->takes_value && value)
+            return sq_cli_usage_error(cli, "--%s takes no value", name);
+        if (!o->repeatable && sq_cli_opt(cli, name))
+            return sq_cli_usage_error(cli, "--%s given twice", name);
+        cli->opt_names[cli->nopts] = o->name;
+        cli->opt_values[cli->nopts++] = o->takes_value ? value : "";
+    }
+    if (cli->nargs < c->min_args || cli->nargs > c->max_args)
+        return sq_cli_usage_error(cli, "expected: squeal %s %s", c->name, c->usage);
+    return 0;
+}
+
+/* Progress bar on stderr, drawn only for a terminal. */
+static sq_status draw_progress(double fraction, const char *stage, void *user)
+{
+    (void)user;
+    int width = 40, filled = (int)(fraction * width + 0.5);
+    fprintf(stderr, "\r%-24.24s [", stage ? stage : "");
+    for (int i = 0; i < width; i++)
+        fputc(i < filled ? '#' : '.', stderr);
+    fprintf(stderr, "] %3d%%%s", (int)(fraction * 100 + 0.5), fraction >= 1 ? "\n" : "");
+    fflush(stderr);
+    return SQ_OK;
+}
+
+static void print_log(sq_log_level level, const char *message, void *user)
+{
+    const sq_cli *cli = user;
+    if (level == SQ_LOG_DEBUG || (cli->quiet && level == SQ_LOG_INFO))
+        return;
+    fprintf(stderr, "squeal %s: %s%s\n", cli->command->name,
+            level == SQ_LOG_WARNING ? "warning: " : "", message);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        print_overview(stderr);
+        return 2;
+    }
+    if (strcmp(argv[1], "--version") == 0) {
+        printf("squeal %s\n", SQ_VERSION);
+        return 0;
+    }
+    if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "help") == 0) {
+        print_overview(stdout);
+        return 0;
+    }
+    const sq_cli_command *c = NULL;
+    for (int i = 0; sq_cli_commands[i]; i++)
+        if (strcmp(sq_cli_commands[i]->name, argv[1]) == 0)
+            c = sq_cli_commands[i];
+    if (!c) {
+        fprintf(stderr, "squeal: unknown command '%s'\n\n", argv[1]);
+        print_overview(stderr);
+        return 2;
+    }
+    sq_cli cli = {.command = c};
+    size_t n = (size_t)argc;
+    cli.args = calloc(n, sizeof *cli.args);
+    cli.sets = calloc(n, sizeof *cli.sets);
+    cli.opt_names = calloc(n, sizeof *cli.opt_names);
+    cli.opt_values = calloc(n, sizeof *cli.opt_values);
+    cli.ctx = sq_ctx_create();
+    int code = 1;
+    if (!cli.args || !cli.sets || !cli.opt_names || !cli.opt_values || !cli.ctx) {
+        fprintf(stderr, "squeal: out of memory\n");
+        goto done;
+    }
+    code = parse(&cli, argc, argv);
+    if (code == 1) {
+        code = 0; /* --help printed */
+        goto done;
+    }
+    if (code != 0)
+        goto done;
+    sq_ctx_set_threads(cli.ctx, cli.threads);
+    sq_ctx_set_log(cli.ctx, print_log, &cli);
+    if (!cli.quiet && isatty(STDERR_FILENO))
+        sq_ctx_set_progress(cli.ctx, draw_progress, &cli);
+    code = c->run(&cli);
+done:
+    sq_config_free(cli.cfg);
+    sq_ctx_free(cli.ctx);
+    free(cli.args);
+    free(cli.sets);
+    free(cli.opt_names);
+    free(cli.opt_values);
+    return code;
+}

@@ -1,0 +1,136 @@
+/* sq_plate.h: the rotor idealised as an annular Kirchhoff plate: geometry and material,
+ * exact natural modes (Bessel functions), and the equivalent-plate fit. */
+#ifndef SQ_PLATE_H
+#define SQ_PLATE_H
+
+#include <stddef.h>
+#include "sq_config.h"
+#include "sq_core.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum { SQ_EDGE_CLAMPED, SQ_EDGE_SIMPLY_SUPPORTED, SQ_EDGE_FREE } sq_edge;
+
+/* Names accepted in config files, indexed by sq_edge ("clamped", ...), NULL-terminated. */
+extern const char *const sq_edge_names[];
+
+/* An isotropic linear-elastic material. */
+typedef struct {
+    double youngs_modulus; /* E, Pa */
+    double poisson_ratio;  /* nu, 0 <= nu < 0.5 */
+    double density;        /* rho, kg/m^3 */
+} sq_material;
+
+/* An annular disc r_inner <= r <= r_outer (a solid disc when r_inner = 0). */
+typedef struct {
+    double inner_radius;  /* b, m (0 = solid disc) */
+    double outer_radius;  /* a, m */
+    double thickness;     /* h, m */
+    sq_edge inner_edge;   /* ignored for a solid disc */
+    sq_edge outer_edge;
+    sq_material material;
+} sq_disc;
+
+/* Read [disc] and [material] (see README for keys, units and ranges).  Problems are
+ * recorded in cfg (see sq_config_finish). */
+void sq_disc_load(sq_config *cfg, sq_disc *disc);
+/* Read a [material] or [material NAME] section into m. */
+void sq_material_load(sq_config *cfg, const char *section, sq_material *m);
+
+/* Flexural rigidity D = E h^3 / (12 (1 - nu^2)), N m. */
+double sq_disc_rigidity(const sq_disc *disc);
+/* Frequency (Hz) from the frequency parameter lambda^2 = omega a^2 sqrt(rho h / D). */
+double sq_disc_frequency_hz(const sq_disc *disc, double lambda2);
+double sq_disc_lambda2(const sq_disc *disc, double frequency_hz);
+
+/* One natural mode of the plate. */
+typedef struct {
+    double frequency_hz;
+    double lambda2;        /* omega a^2 sqrt(rho h / D) */
+    int nodal_diameters;   /* n: w(r, theta) = W(r) cos(n theta) */
+    int nodal_circles;     /* s: sign changes of W on (b, a), edges excluded */
+    int multiplicity;      /* 1 for n = 0, 2 for n > 0 (sine and cosine) */
+    double coef[4];        /* W = c0 J_n(kr) + c1 Y_n(kr) + c2 I_n(kr) e^{-ka} + c3 K_n(kr) e^{kb},
+                              max |W| = 1 (I and K scaled so that no term overflows) */
+    double k;              /* wavenumber lambda / a, 1/m */
+} sq_plate_mode;
+
+typedef struct {
+    size_t count;          /* modes (n > 0 listed once, multiplicity 2) */
+    sq_plate_mode *modes;  /* sorted by frequency */
+    size_t rigid_count;    /* rigid-body modes of a free-free plate (0, 1 or 3 shapes) */
+    sq_plate_mode *rigid;  /* frequency 0; n = 0 (translation) and n = 1 (tilt) */
+} sq_plate_modes;
+
+typedef struct {
+    size_t count;          /* the lowest `count` modes (0 = no limit, then fmax must be set) */
+    double fmax_hz;        /* all modes up to this frequency (0 = no limit) */
+    int max_diameters;     /* highest n searched (default 40) */
+} sq_plate_options;
+
+void sq_plate_defaults(sq_plate_options *opt);
+/* Exact modes from the 4x4 (2x2 for a solid disc) boundary determinant. */
+sq_status sq_plate_modes_exact(sq_ctx *ctx, const sq_disc *disc, const sq_plate_options *opt,
+                               sq_plate_modes *out);
+void sq_plate_modes_free(sq_plate_modes *modes);
+
+/* The lowest `count` modes with n nodal diameters (rigid-body motions excluded). */
+sq_status sq_plate_modes_of_order(sq_ctx *ctx, const sq_disc *disc, int n, size_t count,
+                                  sq_plate_modes *out);
+
+/* Radial shape W(r) of a mode (unit maximum). */
+double sq_plate_mode_shape(const sq_plate_mode *mode, const sq_disc *disc, double r);
+/* Residuals of the two boundary conditions at each edge, scaled to be dimensionless
+ * (0 for an exact root): res[0], res[1] at r = b; res[2], res[3] at r = a. */
+void sq_plate_mode_residuals(const sq_plate_mode *mode, const sq_disc *disc, double res[4]);
+
+/* ---- Equivalent plate fitted to measured frequencies ---- */
+
+typedef enum { SQ_FIT_THICKNESS, SQ_FIT_YOUNGS_MODULUS } sq_fit_parameter;
+
+/* A measured natural frequency, optionally labelled with its mode (n, s). */
+typedef struct {
+    double frequency_hz;
+    int nodal_diameters;  /* -1 when unlabelled */
+    int nodal_circles;    /* -1 when unlabelled */
+    int line;             /* line in the measured file, for messages */
+} sq_measured_mode;
+
+/* Read CSV with header frequency_hz[,nodal_diameters,nodal_circles]; every problem is
+ * reported ("file:line: ..."), SQ_ERR_INPUT.  Free *out with free(). */
+sq_status sq_measured_load(sq_ctx *ctx, const char *path, sq_measured_mode **out, size_t *count);
+
+/* One measured frequency paired with a model mode of the fitted plate. */
+typedef struct {
+    size_t measured;          /* index into the measured list */
+    sq_plate_mode model;      /* the paired mode at the fitted parameter */
+    double measured_hz;
+    double deviation_percent; /* 100 (f_model - f_measured) / f_measured */
+} sq_fit_pair;
+
+typedef struct {
+    sq_fit_parameter parameter;
+    double initial_value;     /* thickness in m or Young's modulus in Pa before the fit */
+    double fitted_value;      /* after */
+    sq_disc fitted;           /* the disc with the fitted parameter */
+    int labelled;             /* pairs from labels (1) or from the best order-preserving assignment */
+    size_t npairs;
+    sq_fit_pair *pairs;       /* in order of measured frequency */
+    double rms_percent;       /* sqrt(mean(deviation_percent^2)) */
+    double objective;         /* sum of (ln f_model - ln f_measured)^2 at the optimum */
+} sq_fit_result;
+
+/* Minimise sum (ln f_model - ln f_measured)^2 over the parameter.  For a Kirchhoff plate
+ * f is proportional to h and to sqrt(E), so the optimum for given pairs is closed-form;
+ * without labels the pairing is the order-preserving assignment of least misfit. */
+sq_status sq_plate_fit(sq_ctx *ctx, const sq_disc *disc, sq_fit_parameter parameter,
+                       const sq_measured_mode *measured, size_t count, const char *source,
+                       sq_fit_result *out);
+void sq_fit_result_free(sq_fit_result *r);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,1 @@
+sq_module(core LIBS PkgConfig::INIH PkgConfig::CJSON)

@@ -1,0 +1,153 @@
+/* ctx.c: the analysis context: last-error detail, log and progress callbacks, threads. */
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "squeal/sq_core.h"
+
+struct sq_ctx {
+    char *error;          /* last-error detail, "" when none */
+    size_t error_len;
+    sq_log_fn log;
+    void *log_user;
+    sq_progress_fn progress;
+    void *progress_user;
+    int threads;
+    long fail_alloc_after; /* tests: sq_calloc fails after this many successes; < 0 never */
+};
+
+sq_ctx *sq_ctx_create(void)
+{
+    sq_ctx *ctx = calloc(1, sizeof *ctx);
+    if (!ctx)
+        return NULL;
+    ctx->error = calloc(1, 1);
+    if (!ctx->error) {
+        free(ctx);
+        return NULL;
+    }
+    ctx->fail_alloc_after = -1;
+    return ctx;
+}
+
+void sq_ctx_free(sq_ctx *ctx)
+{
+    if (!ctx)
+        return;
+    free(ctx->error);
+    free(ctx);
+}
+
+void sq_ctx_set_log(sq_ctx *ctx, sq_log_fn fn, void *user)
+{
+    ctx->log = fn;
+    ctx->log_user = user;
+}
+
+void sq_ctx_set_progress(sq_ctx *ctx, sq_progress_fn fn, void *user)
+{
+    ctx->progress = fn;
+    ctx->progress_user = user;
+}
+
+void sq_ctx_set_threads(sq_ctx *ctx, int threads) { ctx->threads = threads > 0 ? threads : 0; }
+int sq_ctx_threads(const sq_ctx *ctx) { return ctx ? ctx->threads : 0; }
+void sq_ctx_fail_alloc_after(sq_ctx *ctx, long count) { ctx->fail_alloc_after = count; }
+
+const char *sq_ctx_last_error(const sq_ctx *ctx) { return ctx && ctx->error ? ctx->error : ""; }
+
+void sq_ctx_clear_error(sq_ctx *ctx)
+{
+    if (ctx && ctx->error) {
+        ctx->error[0] = '\0';
+        ctx->error_len = 0;
+    }
+}
+
+/* Append a formatted line; keeps the old text when memory runs out. */
+static void append_v(sq_ctx *ctx, const char *fmt, va_list ap)
+{
+    va_list ap2;
+    va_copy(ap2, ap);
+    int n = vsnprintf(NULL, 0, fmt, ap2);
+    va_end(ap2);
+    if (n < 0)
+        return;
+    size_t sep = ctx->error_len > 0 ? 1 : 0;
+    char *grown = realloc(ctx->error, ctx->error_len + sep + (size_t)n + 1);
+    if (!grown)
+        return;
+    ctx->error = grown;
+    if (sep)
+        ctx->error[ctx->error_len++] = '\n';
+    vsnprintf(ctx->error + ctx->error_len, (size_t)n + 1, fmt, ap);
+    ctx->error_len += (size_t)n;
+}
+
+sq_status sq_error(sq_ctx *ctx, sq_status status, const char *fmt, ...)
+{
+    if (!ctx)
+        return status;
+    sq_ctx_clear_error(ctx);
+    va_list ap;
+    va_start(ap, fmt);
+    append_v(ctx, fmt, ap);
+    va_end(ap);
+    return status;
+}
+
+void sq_error_append(sq_ctx *ctx, const char *fmt, ...)
+{
+    if (!ctx)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    append_v(ctx, fmt, ap);
+    va_end(ap);
+}
+
+void sq_log(sq_ctx *ctx, sq_log_level level, const char *fmt, ...)
+{
+    if (!ctx || !ctx->log)
+        return;
+    char buf[1024];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    ctx->log(level, buf, ctx->log_user);
+}
+
+sq_status sq_progress(sq_ctx *ctx, double fraction, const char *stage)
+{
+    if (!ctx || !ctx->progress)
+        return SQ_OK;
+    return ctx->progress(fraction, stage, ctx->progress_user);
+}
+
+void *sq_calloc(sq_ctx *ctx, size_t count, size_t size)
+{
+    if (ctx && ctx->fail_alloc_after >= 0) {
+        if (ctx->fail_alloc_after == 0) {
+            sq_error(ctx, SQ_ERR_NOMEM, "out of memory (test allocator)");
+            return NULL;
+        }
+        ctx->fail_alloc_after--;
+    }
+    void *p = calloc(count ? count : 1, size ? size : 1);
+    if (!p)
+        sq_error(ctx, SQ_ERR_NOMEM, "out of memory allocating %zu x %zu bytes", count, size);
+    return p;
+}
+
+char *sq_strdup(const char *s)
+{
+    if (!s)
+        return NULL;
+    size_t n = strlen(s) + 1;
+    char *d = malloc(n);
+    if (d)
+        memcpy(d, s, n);
+    return d;
+}

@@ -1,0 +1,129 @@
+/* io.c: output files that appear whole or not at all (temporary name + rename),
+ * directories, and CSV tables of numbers. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "squeal/sq_io.h"
+
+char *sq_path_join(const char *dir, const char *name)
+{
+    if (!dir || !*dir)
+        return sq_strdup(name);
+    size_t nd = strlen(dir), nn = strlen(name);
+    int slash = dir[nd - 1] != '/';
+    char *p = malloc(nd + slash + nn + 1);
+    if (!p)
+        return NULL;
+    memcpy(p, dir, nd);
+    if (slash)
+        p[nd] = '/';
+    memcpy(p + nd + slash, name, nn + 1);
+    return p;
+}
+
+sq_status sq_make_dirs(sq_ctx *ctx, const char *dir)
+{
+    char *p = sq_strdup(dir);
+    if (!p)
+        return sq_error(ctx, SQ_ERR_NOMEM, "out of memory");
+    for (char *c = p + 1; ; c++) {
+        if (*c == '/' || *c == '\0') {
+            char saved = *c;
+            *c = '\0';
+            if (mkdir(p, 0777) != 0 && errno != EEXIST) {
+                sq_status s = sq_error(ctx, SQ_ERR_IO, "%s: cannot create directory: %s", p,
+                                       strerror(errno));
+                free(p);
+                return s;
+            }
+            *c = saved;
+            if (saved == '\0')
+                break;
+        }
+    }
+    free(p);
+    struct stat st;
+    if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode))
+        return sq_error(ctx, SQ_ERR_IO, "%s: not a directory", dir);
+    return SQ_OK;
+}
+
+sq_status sq_output_open(sq_ctx *ctx, const char *path, sq_output *out)
+{
+    memset(out, 0, sizeof *out);
+    out->path = sq_strdup(path);
+    size_t n = strlen(path) + 32;
+    out->tmp_path = malloc(n);
+    if (!out->path || !out->tmp_path) {
+        sq_output_abort(out);
+        return sq_error(ctx, SQ_ERR_NOMEM, "out of memory");
+    }
+    snprintf(out->tmp_path, n, "%s.tmp%ld", path, (long)getpid());
+    out->fp = fopen(out->tmp_path, "w");
+    if (!out->fp) {
+        sq_status s = sq_error(ctx, SQ_ERR_IO, "%s: cannot write: %s", path, strerror(errno));
+        sq_output_abort(out);
+        return s;
+    }
+    return SQ_OK;
+}
+
+sq_status sq_output_commit(sq_ctx *ctx, sq_output *out)
+{
+    int bad = ferror(out->fp);
+    bad |= fclose(out->fp) != 0;
+    out->fp = NULL;
+    if (bad || rename(out->tmp_path, out->path) != 0) {
+        sq_status s = sq_error(ctx, SQ_ERR_IO, "%s: writing failed: %s", out->path, strerror(errno));
+        sq_output_abort(out);
+        return s;
+    }
+    free(out->path);
+    free(out->tmp_path);
+    memset(out, 0, sizeof *out);
+    return SQ_OK;
+}
+
+void sq_output_abort(sq_output *out)
+{
+    if (!out)
+        return;
+    if (out->fp)
+        fclose(out->fp);
+    if (out->tmp_path)
+        remove(out->tmp_path);
+    free(out->path);
+    free(out->tmp_path);
+    memset(out, 0, sizeof *out);
+}
+
+sq_status sq_csv_write(sq_ctx *ctx, const char *path, const sq_table *t, const char *comment)
+{
+    sq_output o;
+    sq_status s = sq_output_open(ctx, path, &o);
+    if (s != SQ_OK)
+        return s;
+    if (comment) {
+        const char *line = comment;
+        while (*line) {
+            const char *nl = strchr(line, '\n');
+            int len = nl ? (int)(nl - line) : (int)strlen(line);
+            fprintf(o.fp, "# %.*s\n", len, line);
+            line += len + (nl ? 1 : 0);
+        }
+    }
+    for (size_t j = 0; j < t->ncols; j++)
+        fprintf(o.fp, "%s%s", j ? "," : "", t->header[j]);
+    fputc('\n', o.fp);
+    for (size_t i = 0; i < t->nrows; i++) {
+        for (size_t j = 0; j < t->ncols; j++)
+            fprintf(o.fp, "%s%.10g", j ? "," : "", t->data[i * t->ncols + j]);
+        fputc('\n', o.fp);
+    }
+    return sq_output_commit(ctx, &o);
+}

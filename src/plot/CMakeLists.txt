@@ -1,0 +1,1 @@
+sq_module(plot DEPENDS core LIBS PkgConfig::PLPLOT)

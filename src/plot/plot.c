@@ -1,0 +1,179 @@
+/* plot.c: x-y plots, stacked panels and colour maps with PLplot's cairo drivers
+ * (pngcairo, svgcairo); each file is written under a temporary name, then renamed. */
+#include <float.h>
+#include <math.h>
+#include <plplot/plplot.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "plot_impl.h"
+
+static int ends_with(const char *s, const char *suffix)
+{
+    size_t n = strlen(s), m = strlen(suffix);
+    return n >= m && strcmp(s + n - m, suffix) == 0;
+}
+
+sq_status sq_plot_begin(sq_ctx *ctx, const char *path, int width, int height, int nx, int ny,
+                        sq_output *tmp)
+{
+    /* PLplot writes the file itself: reserve the temporary name, then let it write there. */
+    sq_status s = sq_output_open(ctx, path, tmp);
+    if (s != SQ_OK)
+        return s;
+    fclose(tmp->fp);
+    tmp->fp = NULL;
+    PLINT stream;
+    plmkstrm(&stream);
+    plsdev(ends_with(path, ".svg") ? "svgcairo" : "pngcairo");
+    plsfnam(tmp->tmp_path);
+    char geometry[64];
+    snprintf(geometry, sizeof geometry, "%dx%d", width > 0 ? width : 800, height > 0 ? height : 600);
+    plsetopt("geometry", geometry);
+    plscolbg(255, 255, 255);
+    plssub(nx, ny);
+    plinit();
+    plscol0(0, 255, 255, 255); /* background white */
+    plscol0(15, 0, 0, 0);      /* text and axes black */
+    plcol0(15);
+    return SQ_OK;
+}
+
+sq_status sq_plot_end(sq_ctx *ctx, sq_output *tmp)
+{
+    plend1();
+    FILE *f = fopen(tmp->tmp_path, "r");
+    if (!f) {
+        sq_output_abort(tmp);
+        return sq_error(ctx, SQ_ERR_IO, "plot %s was not written (PLplot cairo driver missing?)",
+                        tmp->path);
+    }
+    tmp->fp = f; /* commit closes it and renames */
+    return sq_output_commit(ctx, tmp);
+}
+
+/* Colours that read well on white, in PLplot colour-map-0 indices. */
+static const int auto_colors[] = {9, 1, 3, 8, 13, 12, 10, 14, 4, 6};
+
+static void series_range(const sq_plot_series *s, size_t n, int logx, int logy, double r[4])
+{
+    r[0] = r[2] = DBL_MAX;
+    r[1] = r[3] = -DBL_MAX;
+    for (size_t k = 0; k < n; k++)
+        for (size_t i = 0; i < s[k].n; i++) {
+            double x = s[k].x[i], y = s[k].y[i];
+            if (!isfinite(x) || !isfinite(y) || (logx && x <= 0) || (logy && y <= 0))
+                continue;
+            x = logx ? log10(x) : x;
+            y = logy ? log10(y) : y;
+            r[0] = fmin(r[0], x);
+            r[1] = fmax(r[1], x);
+            r[2] = fmin(r[2], y);
+            r[3] = fmax(r[3], y);
+        }
+    if (r[0] > r[1]) {
+        r[0] = 0;
+        r[1] = 1;
+    }
+    if (r[2] > r[3]) {
+        r[2] = 0;
+        r[3] = 1;
+    }
+    if (r[1] - r[0] <= 0) {
+        r[0] -= 0.5;
+        r[1] += 0.5;
+    }
+    double pad = 0.05 * (r[3] - r[2]);
+    if (pad <= 0)
+        pad = fabs(r[3]) > 0 ? 0.1 * fabs(r[3]) : 0.5;
+    r[2] -= pad;
+    r[3] += pad;
+}
+
+static void draw_series(const sq_plot_series *s, size_t k, int logx, int logy)
+{
+    PLFLT *x = malloc((s->n ? s->n : 1) * sizeof(PLFLT));
+    PLFLT *y = malloc((s->n ? s->n : 1) * sizeof(PLFLT));
+    if (!x || !y) {
+        free(x);
+        free(y);
+        return;
+    }
+    PLINT m = 0;
+    for (size_t i = 0; i < s->n; i++) {
+        double xv = s->x[i], yv = s->y[i];
+        if (!isfinite(xv) || !isfinite(yv) || (logx && xv <= 0) || (logy && yv <= 0))
+            continue;
+        x[m] = logx ? log10(xv) : xv;
+        y[m] = logy ? log10(yv) : yv;
+        m++;
+    }
+    plcol0(s->color ? s->color : auto_colors[k % (sizeof auto_colors / sizeof *auto_colors)]);
+    if (s->style != SQ_PLOT_POINTS)
+        plline(m, x, y);
+    if (s->style != SQ_PLOT_LINE)
+        plpoin(m, x, y, s->symbol ? s->symbol : 17 + (PLINT)(k % 4));
+    free(x);
+    free(y);
+}
+
+static void draw_legend(const sq_plot_series *s, size_t n, const double r[4])
+{
+    int row = 0;
+    for (size_t k = 0; k < n; k++) {
+        if (!s[k].label)
+            continue;
+        plcol0(s[k].color ? s[k].color : auto_colors[k % (sizeof auto_colors / sizeof *auto_colors)]);
+        double x = r[1] - 0.02 * (r[1] - r[0]);
+        double y = r[3] - (0.05 + 0.05 * row++) * (r[3] - r[2]);
+        plptex(x, y, 1, 0, 1.0, s[k].label);
+    }
+    plcol0(15);
+}
+
+static void draw_axes(const sq_plot_axes *a, const double r[4])
+{
+    plcol0(15);
+    plenv(r[0], r[1], r[2], r[3], 0, (a->log_x ? 10 : 0) + (a->log_y ? 20 : 0));
+    pllab(a->xlabel ? a->xlabel : "", a->ylabel ? a->ylabel : "", a->title ? a->title : "");
+}
+
+sq_status sq_plot_xy(sq_ctx *ctx, const char *path, const sq_plot_axes *axes,
+                     const sq_plot_series *series, size_t nseries)
+{
+    sq_output tmp;
+    sq_status s = sq_plot_begin(ctx, path, axes->width, axes->height, 1, 1, &tmp);
+    if (s != SQ_OK)
+        return s;
+    double r[4];
+    series_range(series, nseries, axes->log_x, axes->log_y, r);
+    draw_axes(axes, r);
+    for (size_t k = 0; k < nseries; k++)
+        draw_series(&series[k], k, axes->log_x, axes->log_y);
+    draw_legend(series, nseries, r);
+    return sq_plot_end(ctx, &tmp);
+}
+
+sq_status sq_plot_panels(sq_ctx *ctx, const char *path, const sq_plot_axes *axes,
+                         const sq_plot_series *series, size_t npanels)
+{
+    sq_output tmp;
+    int height = axes->height > 0 ? axes->height : (int)(250 * npanels + 100);
+    sq_status s = sq_plot_begin(ctx, path, axes->width, height, 1, (int)npanels, &tmp);
+    if (s != SQ_OK)
+        return s;
+    for (size_t k = 0; k < npanels; k++) {
+        double r[4];
+        series_range(&series[k], 1, axes->log_x, axes->log_y, r);
+        sq_plot_axes a = *axes;
+        a.ylabel = series[k].label ? series[k].label : axes->ylabel;
+        if (k > 0)
+            a.title = NULL;
+        draw_axes(&a, r);
+        sq_plot_series one = series[k];
+        one.label = NULL;
+        draw_series(&one, 0, axes->log_x, axes->log_y);
+    }
+    return sq_plot_end(ctx, &tmp);
+}

@@ -1,0 +1,29 @@
+# Unit tests: tests/test_<module>[_<topic>].c links module <module> and its dependencies
+# (plus modules named in the test's "// modules: a b" first-line comment).
+# Exit code 77 means skipped (a reference or shared data file is absent).
+file(GLOB SQ_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
+foreach(src ${SQ_UNIT_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  string(REGEX MATCH "^test_([a-z]+)" _ ${name})
+  set(mod ${CMAKE_MATCH_1})
+  file(STRINGS ${src} first LIMIT_COUNT 1)
+  set(extra "")
+  if(first MATCHES "modules: ([a-z ]+)")
+    string(REPLACE " " ";" extra "${CMAKE_MATCH_1}")
+  endif()
+  add_executable(${name} ${src})
+  sq_link_modules(${name} ${mod} ${extra})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77
+    ENVIRONMENT "SQ_SOURCE_DIR=${PROJECT_SOURCE_DIR};SQ_SHARED_DIR=${PROJECT_SOURCE_DIR}/../shared;OMP_NUM_THREADS=2")
+endforeach()
+
+# Command-line answer tests: tests/cli/<name>.sh run the built squeal.
+file(GLOB SQ_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(src ${SQ_CLI_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_test(NAME cli_${name} COMMAND bash ${src})
+  set_tests_properties(cli_${name} PROPERTIES SKIP_RETURN_CODE 77
+    ENVIRONMENT "SQUEAL=$<TARGET_FILE:squeal_cli>;SQ_SOURCE_DIR=${PROJECT_SOURCE_DIR};SQ_SHARED_DIR=${PROJECT_SOURCE_DIR}/../shared;SQ_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/cli-tmp/${name};OMP_NUM_THREADS=2")
+endforeach()

@@ -1,0 +1,96 @@
+/* sq_test.h: the shared assertions of squeal's unit tests.  Every numeric check names
+ * its independent reference; tolerances are relative and scaled to the method. */
+#ifndef SQ_TEST_H
+#define SQ_TEST_H
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int sq_test_failures = 0;
+static int sq_test_checks = 0;
+
+/* |got - want| <= rtol * |want| (or <= rtol when want == 0). */
+#define SQ_CHECK_REL(got, want, rtol, reference)                                              \
+    do {                                                                                     \
+        double g_ = (got), w_ = (want), t_ = (rtol);                                          \
+        double e_ = fabs(g_ - w_) / (w_ != 0 ? fabs(w_) : 1.0);                               \
+        sq_test_checks++;                                                                    \
+        if (!(e_ <= t_)) {                                                                   \
+            sq_test_failures++;                                                              \
+            fprintf(stderr, "%s:%d: FAIL %s = %.12g, want %.12g (rel. error %.3g > %.3g; %s)\n", \
+                    __FILE__, __LINE__, #got, g_, w_, e_, t_, reference);                     \
+        }                                                                                    \
+    } while (0)
+
+/* |got - want| <= atol. */
+#define SQ_CHECK_ABS(got, want, atol, reference)                                              \
+    do {                                                                                     \
+        double g_ = (got), w_ = (want), t_ = (atol);                                          \
+        sq_test_checks++;                                                                    \
+        if (!(fabs(g_ - w_) <= t_)) {                                                        \
+            sq_test_failures++;                                                              \
+            fprintf(stderr, "%s:%d: FAIL %s = %.12g, want %.12g (abs. error %.3g > %.3g; %s)\n", \
+                    __FILE__, __LINE__, #got, g_, w_, fabs(g_ - w_), t_, reference);          \
+        }                                                                                    \
+    } while (0)
+
+#define SQ_CHECK(cond, what)                                                                 \
+    do {                                                                                     \
+        sq_test_checks++;                                                                    \
+        if (!(cond)) {                                                                       \
+            sq_test_failures++;                                                              \
+            fprintf(stderr, "%s:%d: FAIL %s (%s)\n", __FILE__, __LINE__, #cond, what);        \
+        }                                                                                    \
+    } while (0)
+
+/* Status equality with the context's detail on failure. */
+#define SQ_CHECK_STATUS(got, want, ctx)                                                      \
+    do {                                                                                     \
+        int g_ = (int)(got), w_ = (int)(want);                                               \
+        sq_test_checks++;                                                                    \
+        if (g_ != w_) {                                                                      \
+            sq_test_failures++;                                                              \
+            fprintf(stderr, "%s:%d: FAIL %s returned %d, want %d: %s\n", __FILE__, __LINE__,  \
+                    #got, g_, w_, sq_ctx_last_error(ctx));                                   \
+        }                                                                                    \
+    } while (0)
+
+/* Path of a file in ../shared (CI has it beside the clone), or NULL when absent. */
+static inline const char *sq_test_shared(const char *rel, char *buf, size_t size)
+{
+    const char *dir = getenv("SQ_SHARED_DIR");
+    if (!dir)
+        return NULL;
+    snprintf(buf, size, "%s/%s", dir, rel);
+    FILE *f = fopen(buf, "r");
+    if (!f)
+        return NULL;
+    fclose(f);
+    return buf;
+}
+
+/* Path of a file in the source tree (examples/...). */
+static inline const char *sq_test_source(const char *rel, char *buf, size_t size)
+{
+    const char *dir = getenv("SQ_SOURCE_DIR");
+    snprintf(buf, size, "%s/%s", dir ? dir : ".", rel);
+    return buf;
+}
+
+/* End of main: summary line and exit code. */
+#define SQ_TEST_DONE()                                                                        \
+    do {                                                                                     \
+        printf("%d checks, %d failed\n", sq_test_checks, sq_test_failures);                  \
+        return sq_test_failures ? 1 : 0;                                                     \
+    } while (0)
+
+/* Skip the whole test (ctest counts exit 77 as skipped). */
+#define SQ_TEST_SKIP(why)                                                                    \
+    do {                                                                                     \
+        printf("SKIP: %s\n", why);                                                           \
+        return 77;                                                                           \
+    } while (0)
+
+#endif
