@@ -1,0 +1,347 @@
+/* sq_ema.h: experimental modal analysis: UFF 58/58b/55 files, FRFs from hammer tests (H1/H2),
+ * poles by LSCF with a stabilisation diagram, shapes by LSFD, single-mode methods, MAC
+ * correlation of test and analysis modes. */
+#ifndef SQ_EMA_H
+#define SQ_EMA_H
+
+#include <complex.h>
+#include <stddef.h>
+
+#include "sq_core.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---------------------------------------------------------------- UFF files */
+
+/* One axis description of a dataset 58 (records 8-11). */
+typedef struct {
+    int data_type;      /* UFF specific data type: 8 displacement, 11 velocity, 12 acceleration,
+                           13 excitation force, 17 time, 18 frequency, 0 unknown ... */
+    int length_exp, force_exp, temp_exp; /* unit exponents */
+    char label[21];     /* axis label, trimmed */
+    char units[21];     /* units label, trimmed */
+} sq_uff_axis;
+
+/* UFF function types (record 6 field 1) squeal uses. */
+enum { SQ_UFF_GENERAL = 0, SQ_UFF_TIME = 1, SQ_UFF_AUTOSPECTRUM = 2, SQ_UFF_CROSSSPECTRUM = 3,
+       SQ_UFF_FRF = 4, SQ_UFF_TRANSMISSIBILITY = 5, SQ_UFF_COHERENCE = 6 };
+
+/* One function at a DOF (a dataset 58 record). */
+typedef struct {
+    char id[5][81];      /* ID lines 1-5, trimmed (line 3 is conventionally the date) */
+    int func_type;       /* SQ_UFF_FRF, SQ_UFF_TIME, ... */
+    int func_id, version, load_case;
+    char resp_name[11];  /* response entity name ("NONE" when unused) */
+    int resp_node, resp_dir; /* direction: 1..3 = +X..+Z, -1..-3 = -X..-Z, 0 scalar */
+    char ref_name[11];
+    int ref_node, ref_dir;
+    int is_complex;      /* 1: complex ordinate */
+    int is_double;       /* 1: double precision (ordinate types 4, 6) */
+    int even;            /* 1: even abscissa (x0 + k dx) */
+    double x0, dx, z_value;
+    size_t n;            /* number of values */
+    double *x;           /* n abscissa values (filled for even spacing too) */
+    double complex *y;   /* n ordinate values (imaginary part 0 when real) */
+    sq_uff_axis axis[4]; /* abscissa, ordinate numerator, ordinate denominator, z axis */
+} sq_uff_function;
+
+/* A node (dataset 15 or 2411). */
+typedef struct {
+    int label;
+    int coord_sys;
+    double xyz[3];       /* in file units (scaled by units.length when units were given) */
+} sq_uff_node;
+
+/* Dataset 164. */
+typedef struct {
+    int code;            /* 1 SI (m, N), 2 BG, 3 MG, ... */
+    char description[21];
+    int temp_mode;
+    double length, force, temperature, temperature_offset; /* factors file unit -> SI */
+} sq_uff_units;
+
+/* A mode shape as dataset 55 carries it (complex eigenvalue analysis, 3 translations). */
+typedef struct {
+    double complex lambda; /* pole sigma + i omega, rad/s */
+    size_t nnodes;
+    int *nodes;            /* node labels */
+    double complex *value; /* nnodes x 3 (X, Y, Z) */
+} sq_uff_shape;
+
+typedef struct {
+    size_t nfunctions;
+    sq_uff_function *functions;
+    size_t nnodes;
+    sq_uff_node *nodes;
+    int has_units;
+    sq_uff_units units;
+    size_t nshapes;
+    sq_uff_shape *shapes;
+    size_t nskipped;     /* datasets of other numbers, skipped */
+} sq_uff_file;
+
+/* Read an ASCII/binary UFF file: datasets 58, 58b, 15, 2411, 164, 55; others are skipped.
+ * Malformed input: SQ_ERR_INPUT with "file:line: dataset N: ..." in the context. */
+sq_status sq_uff_read(sq_ctx *ctx, const char *path, sq_uff_file *out);
+/* Write 164 (when has_units), 15 nodes, 55 shapes and 58 functions, atomically.
+ * binary: 1 writes 58b (little-endian IEEE) for the functions, 0 ASCII 58. */
+sq_status sq_uff_write(sq_ctx *ctx, const char *path, const sq_uff_file *file, int binary);
+void sq_uff_file_free(sq_uff_file *file);
+/* Allocate n values of a function (x and y); frees old ones. */
+sq_status sq_uff_function_alloc(sq_ctx *ctx, sq_uff_function *fn, size_t n);
+/* A function's fields set to sensible defaults (FRF, complex double, "NONE" names). */
+void sq_uff_function_init(sq_uff_function *fn);
+
+/* ---------------------------------------------------------------- FRF sets */
+
+/* Physical quantity of an FRF's response, which decides its residual terms. */
+typedef enum { SQ_EMA_RECEPTANCE = 0, SQ_EMA_MOBILITY = 1, SQ_EMA_ACCELERANCE = 2 } sq_ema_quantity;
+
+/* Several FRFs on a common frequency grid (one reference or roving hammer). */
+typedef struct {
+    size_t nf;              /* frequency lines */
+    size_t nch;             /* FRFs (channels) */
+    double *freq;           /* nf frequencies, Hz, increasing */
+    double complex *h;      /* h[ch * nf + k] */
+    int *resp_node, *resp_dir, *ref_node, *ref_dir; /* nch each */
+    int *dof_node, *dof_dir; /* the DOF that moves from channel to channel (the shape's DOF) */
+    sq_ema_quantity quantity;
+    double exp_tau;         /* exponential window time constant the FRFs carry, s (0 none) */
+} sq_ema_frf;
+
+/* Build an FRF set from the FRF (type 4) functions of a UFF file, between fmin and fmax
+ * (Hz; fmax <= 0 means all).  All must share one abscissa; else SQ_ERR_INPUT. */
+sq_status sq_ema_frf_from_uff(sq_ctx *ctx, const sq_uff_file *file, double fmin, double fmax,
+                              sq_ema_frf *out);
+sq_status sq_ema_frf_alloc(sq_ctx *ctx, sq_ema_frf *frf, size_t nf, size_t nch);
+void sq_ema_frf_free(sq_ema_frf *frf);
+
+/* ---------------------------------------------------------------- hammer tests */
+
+/* A hammer-test recording: time_s, force_n, then responses. */
+typedef struct {
+    size_t n;            /* samples */
+    size_t nresp;        /* response channels */
+    double dt;           /* sample interval, s */
+    double *force;       /* n, N */
+    double *resp;        /* resp[c * n + i] */
+    char **resp_names;   /* column names */
+} sq_ema_hammer;
+
+/* Read a CSV with columns time_s, force_n and one or more responses; time must be
+ * uniformly sampled and increasing.  Bad input: SQ_ERR_INPUT naming file, line, column. */
+sq_status sq_ema_hammer_read(sq_ctx *ctx, const char *path, sq_ema_hammer *out);
+void sq_ema_hammer_free(sq_ema_hammer *rec);
+
+typedef enum { SQ_EMA_H1 = 0, SQ_EMA_H2 = 1 } sq_ema_estimator;
+
+typedef struct {
+    double trigger;      /* impact detection threshold, fraction of max |force| (0.1) */
+    double pretrigger_s; /* samples kept before the trigger, s (0.005) */
+    double block_s;      /* block length after the trigger, s; 0 = shortest impact spacing */
+    double force_window_s; /* force window length after the trigger, s; 0 = none */
+    double exp_tau_s;    /* exponential window time constant, s; 0 = none */
+    double double_hit_s; /* a second crossing within this time of a hit ... */
+    double double_hit_level; /* ... above this fraction of the hit's peak is a double hit */
+    double overload;     /* fraction of a channel's range (max |x|) counted as clipped (0.999) */
+    int overload_samples; /* this many consecutive clipped samples mean overload (3) */
+    double force_range_n; /* declared force range, N; 0 = detect flat tops only */
+    sq_ema_estimator estimator;
+    double fmax;         /* highest frequency kept, Hz; 0 = Nyquist */
+} sq_ema_frf_options;
+
+void sq_ema_frf_defaults(sq_ema_frf_options *opt);
+
+/* One impact's bookkeeping. */
+typedef struct {
+    double time_s;       /* trigger time */
+    double peak_n;       /* peak force */
+    int double_hit;      /* 1 when a double hit was detected */
+    int overload;        /* 1 when a channel was clipped */
+    int used;            /* 1 when averaged */
+} sq_ema_impact;
+
+typedef struct {
+    sq_ema_frf frf;      /* H1 or H2 (per options), one channel per response */
+    double complex *h1, *h2; /* both estimates, nch x nf */
+    double *coherence;   /* nch x nf, ordinary coherence */
+    size_t nimpacts;
+    sq_ema_impact *impacts;
+    size_t nused;
+    size_t block;        /* samples per block */
+} sq_ema_frf_result;
+
+/* Detect impacts, window, average the spectra (FFTW) and form H1, H2 and coherence.
+ * No usable impact (all double hits or overloads, or none found): SQ_ERR_INPUT. */
+sq_status sq_ema_frf_estimate(sq_ctx *ctx, const sq_ema_hammer *rec,
+                              const sq_ema_frf_options *opt, sq_ema_frf_result *out);
+void sq_ema_frf_result_free(sq_ema_frf_result *res);
+
+/* ---------------------------------------------------------------- poles (LSCF) */
+
+typedef struct {
+    int order_min, order_max, order_step; /* denominator orders of the diagram (2, 40, 2) */
+    double tol_freq;     /* frequency stability: relative change below (0.01) */
+    double tol_damp;     /* damping stability: relative change below (0.05) */
+    double tol_mac;      /* vector stability: MAC above (0.98) */
+    double zeta_max;     /* physical poles have 0 < zeta < zeta_max (0.2) */
+    double min_fraction; /* automatic selection: a mode is stable at this fraction of the
+                            orders of the diagram (0.3), and at least 3 */
+} sq_ema_lscf_options;
+
+void sq_ema_lscf_defaults(sq_ema_lscf_options *opt);
+
+/* Stability flags of a pole in the diagram. */
+enum { SQ_EMA_STAB_FREQ = 1, SQ_EMA_STAB_DAMP = 2, SQ_EMA_STAB_VEC = 4,
+       SQ_EMA_STAB_ALL = 7 };
+
+typedef struct {
+    int order;
+    double complex lambda; /* s = sigma + i omega, rad/s */
+    double freq_hz;        /* |lambda| / 2 pi */
+    double zeta;           /* -sigma / |lambda| */
+    int flags;             /* SQ_EMA_STAB_* against the previous order */
+} sq_ema_pole;
+
+typedef struct {
+    size_t npoles;
+    sq_ema_pole *poles;   /* physical candidates (omega > 0, 0 < zeta < zeta_max, in band) */
+    int norders;
+    int *orders;
+    /* selected modes (automatic or manual) */
+    size_t nsel;
+    sq_ema_pole *sel;
+} sq_ema_stab;
+
+/* Poles of every order of the diagram.  An order above what the data support (more
+ * unknowns than real equations) is SQ_ERR_INPUT. */
+sq_status sq_ema_lscf(sq_ctx *ctx, const sq_ema_frf *frf, const sq_ema_lscf_options *opt,
+                      sq_ema_stab *out);
+/* Automatic selection: clusters of fully stable poles (frequency, damping and vector)
+ * that appear at >= min_fraction of the orders; each mode is the cluster's median pole. */
+sq_status sq_ema_select_auto(sq_ctx *ctx, const sq_ema_lscf_options *opt, sq_ema_stab *stab);
+/* Manual selection: for each frequency the nearest pole, fully stable ones first, at the
+ * highest order where one exists. */
+sq_status sq_ema_select_manual(sq_ctx *ctx, sq_ema_stab *stab, const double *freq_hz, size_t n);
+void sq_ema_stab_free(sq_ema_stab *stab);
+
+/* ---------------------------------------------------------------- shapes (LSFD) */
+
+typedef struct {
+    double complex lambda; /* pole, rad/s */
+    double freq_hz;        /* |lambda| / 2 pi */
+    double zeta;           /* damping ratio, corrected for the exponential window */
+    double complex *residue; /* nch residues (of the receptance-domain model) */
+    double complex *shape;   /* nch normalised shape: largest component 1, real-rotated */
+    double mpc;            /* modal phase collinearity, 0..1 */
+    double mpd_deg;        /* mean phase deviation from the best real line, degrees */
+} sq_ema_mode;
+
+typedef struct {
+    size_t nmodes, nch;
+    sq_ema_mode *modes;
+    double complex *lower, *upper; /* nch lower (mass-like) and upper (stiffness) residuals */
+    double *fit_error;     /* nch relative rms error of the synthesised FRF */
+} sq_ema_modal;
+
+/* Residues and residuals of every channel for the given poles by linear least squares. */
+sq_status sq_ema_lsfd(sq_ctx *ctx, const sq_ema_frf *frf, const sq_ema_pole *poles, size_t n,
+                      sq_ema_modal *out);
+/* Synthesised FRF of channel ch at f Hz. */
+double complex sq_ema_synth(const sq_ema_frf *frf, const sq_ema_modal *modal, size_t ch,
+                            double f);
+void sq_ema_modal_free(sq_ema_modal *modal);
+
+/* MPC (eigenvalue form of Pappa's definition) and mean phase deviation of a vector. */
+void sq_ema_mpc(const double complex *v, size_t n, double *mpc, double *mpd_deg);
+/* Modal assurance criterion of two complex vectors. */
+double sq_ema_mac(const double complex *a, const double complex *b, size_t n);
+
+/* ---------------------------------------------------------------- single-mode methods */
+
+typedef struct {
+    double freq_hz, zeta;
+    double complex value;  /* FRF sum (peak) or circle diameter vector (circle fit) */
+} sq_ema_sdof;
+
+/* Peaks of the summed |FRF| (local maxima above `threshold` times the largest), damping
+ * by the half-power bandwidth.  *out is malloc'ed. */
+sq_status sq_ema_peak_pick(sq_ctx *ctx, const sq_ema_frf *frf, double threshold,
+                           sq_ema_sdof **out, size_t *n);
+/* Circle fit (Kennedy-Pancu) of the mobility of channel ch near f_hz. */
+sq_status sq_ema_circle_fit(sq_ctx *ctx, const sq_ema_frf *frf, size_t ch, double f_hz,
+                            sq_ema_sdof *out);
+
+/* ---------------------------------------------------------------- correlation */
+
+/* A mode of an analysis or a test, as read from JSON (modes or ema) or CSV. */
+typedef struct {
+    double freq_hz;
+    int nd, nc;            /* nodal diameters and circles; -1 when unknown */
+    int multiplicity;      /* 1 or 2; 1 when unknown */
+    size_t ndof;
+    int *node, *dir;       /* shape DOFs */
+    double complex *shape; /* ndof values; NULL when no shape */
+} sq_ema_mode_ref;
+
+typedef struct {
+    char *method;          /* "analytic", "fd", "fe", "ema", "test" ... */
+    size_t n;
+    sq_ema_mode_ref *modes;
+} sq_ema_mode_set;
+
+/* Read {"method":..., "modes":[{"frequency_hz", "nodal_diameters", "nodal_circles",
+ * "multiplicity", "shape": {"nodes", "directions", "real", "imag"}}]} or a CSV with a
+ * frequency_hz column (and optional nodal_diameters, nodal_circles). */
+sq_status sq_ema_modes_read(sq_ctx *ctx, const char *path, sq_ema_mode_set *out);
+void sq_ema_mode_set_free(sq_ema_mode_set *set);
+
+typedef enum { SQ_EMA_PAIR_MAC = 0, SQ_EMA_PAIR_FREQ = 1 } sq_ema_pairing;
+
+/* Doubt flags of a pair. */
+enum { SQ_EMA_DOUBT_MAC = 1,       /* MAC below 0.8 */
+       SQ_EMA_DOUBT_AMBIGUOUS = 2, /* a runner-up candidate is nearly as good */
+       SQ_EMA_DOUBT_UNPAIRED = 4 }; /* no analysis mode left for this test mode */
+
+typedef struct {
+    size_t test, analysis; /* indices */
+    double deviation_pct;  /* 100 (f_analysis - f_test) / f_test */
+    double mac;            /* NAN when paired by frequency */
+    int doubt;             /* SQ_EMA_DOUBT_* */
+} sq_ema_pair;
+
+typedef struct {
+    sq_ema_pairing pairing;
+    size_t ntest, nanalysis;
+    double *mac;           /* nanalysis x ntest MAC matrix (NULL when by frequency) */
+    size_t ncommon;        /* common shape DOFs */
+    sq_ema_pair *pairs;    /* one per test mode */
+} sq_ema_correlation;
+
+/* Pair every test mode with one analysis mode (one-to-one): by MAC when both sets have
+ * shapes with at least 3 common DOFs, else by the nearest frequency among modes of the
+ * same nodal labels (when both have labels). */
+sq_status sq_ema_correlate(sq_ctx *ctx, const sq_ema_mode_set *analysis,
+                           const sq_ema_mode_set *test, sq_ema_correlation *out);
+void sq_ema_correlation_free(sq_ema_correlation *c);
+
+/* ---------------------------------------------------------------- plots */
+
+/* Magnitude, phase and coherence (when not NULL) of the FRFs, three stacked panels. */
+sq_status sq_ema_plot_frf(sq_ctx *ctx, const char *path, const sq_ema_frf *frf,
+                          const double *coherence);
+/* Stabilisation diagram over the summed |FRF| (drawn on a log scale mapped to the order axis). */
+sq_status sq_ema_plot_stab(sq_ctx *ctx, const char *path, const sq_ema_frf *frf,
+                           const sq_ema_stab *stab);
+/* Measured against synthesised FRF magnitudes. */
+sq_status sq_ema_plot_synth(sq_ctx *ctx, const char *path, const sq_ema_frf *frf,
+                            const sq_ema_modal *modal);
+/* MAC matrix heat map. */
+sq_status sq_ema_plot_mac(sq_ctx *ctx, const char *path, const sq_ema_correlation *c);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,27 @@
+/* ema_impl.h: private helpers shared by the ema module's files. */
+#ifndef SQ_EMA_IMPL_H
+#define SQ_EMA_IMPL_H
+
+#include <complex.h>
+#include <stddef.h>
+
+#include "squeal/sq_ema.h"
+
+#define EMA_PI 3.14159265358979323846
+#define EMA_TWO_PI (2.0 * EMA_PI)
+
+/* (j omega)^p, the factor from receptance to the data's quantity (p = sq_ema_quantity). */
+static inline double complex ema_jw_pow(double omega, int p)
+{
+    double complex r = 1;
+    for (int i = 0; i < p; i++)
+        r *= I * omega;
+    return r;
+}
+
+/* Sort doubles ascending (qsort). */
+int ema_cmp_double(const void *a, const void *b);
+/* Median of n values (sorts a copy in place of v). */
+double ema_median(double *v, size_t n);
+
+#endif

@@ -1,0 +1,142 @@
+/* frfset.c: FRF sets on a common frequency grid, built from the FRF records of a UFF file. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ema_impl.h"
+
+int ema_cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+double ema_median(double *v, size_t n)
+{
+    if (n == 0)
+        return NAN;
+    qsort(v, n, sizeof *v, ema_cmp_double);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+void sq_ema_frf_free(sq_ema_frf *frf)
+{
+    if (!frf)
+        return;
+    free(frf->freq);
+    free(frf->h);
+    free(frf->resp_node);
+    free(frf->resp_dir);
+    free(frf->ref_node);
+    free(frf->ref_dir);
+    free(frf->dof_node);
+    free(frf->dof_dir);
+    memset(frf, 0, sizeof *frf);
+}
+
+sq_status sq_ema_frf_alloc(sq_ctx *ctx, sq_ema_frf *frf, size_t nf, size_t nch)
+{
+    memset(frf, 0, sizeof *frf);
+    frf->nf = nf;
+    frf->nch = nch;
+    frf->freq = sq_calloc(ctx, nf, sizeof *frf->freq);
+    frf->h = sq_calloc(ctx, nf * nch, sizeof *frf->h);
+    int **ip[] = {&frf->resp_node, &frf->resp_dir, &frf->ref_node,
+                  &frf->ref_dir,   &frf->dof_node, &frf->dof_dir};
+    int ok = frf->freq && frf->h;
+    for (size_t i = 0; i < sizeof ip / sizeof ip[0]; i++)
+        ok = ok && (*ip[i] = sq_calloc(ctx, nch, sizeof(int))) != NULL;
+    if (!ok) {
+        sq_ema_frf_free(frf);
+        return SQ_ERR_NOMEM;
+    }
+    return SQ_OK;
+}
+
+/* The moving DOF: the reference when every FRF shares its response (roving hammer). */
+static void set_dofs(sq_ema_frf *frf)
+{
+    int same_resp = frf->nch > 1;
+    for (size_t c = 1; c < frf->nch; c++)
+        if (frf->resp_node[c] != frf->resp_node[0] || frf->resp_dir[c] != frf->resp_dir[0])
+            same_resp = 0;
+    for (size_t c = 0; c < frf->nch; c++) {
+        frf->dof_node[c] = same_resp ? frf->ref_node[c] : frf->resp_node[c];
+        frf->dof_dir[c] = same_resp ? frf->ref_dir[c] : frf->resp_dir[c];
+    }
+}
+
+sq_status sq_ema_frf_from_uff(sq_ctx *ctx, const sq_uff_file *file, double fmin, double fmax,
+                              sq_ema_frf *out)
+{
+    memset(out, 0, sizeof *out);
+    const sq_uff_function *first = NULL;
+    size_t nch = 0;
+    for (size_t i = 0; i < file->nfunctions; i++)
+        if (file->functions[i].func_type == SQ_UFF_FRF) {
+            if (!first)
+                first = &file->functions[i];
+            nch++;
+        }
+    if (!first)
+        return sq_error(ctx, SQ_ERR_INPUT, "no FRF (dataset 58 with function type 4) in the file");
+    for (size_t i = 0; i < file->nfunctions; i++) {
+        const sq_uff_function *fn = &file->functions[i];
+        if (fn->func_type != SQ_UFF_FRF)
+            continue;
+        if (fn->n != first->n)
+            return sq_error(ctx, SQ_ERR_INPUT, "FRF %zu has %zu values, the first has %zu: all "
+                            "FRFs must share one frequency axis", i + 1, fn->n, first->n);
+        for (size_t k = 0; k < fn->n; k++)
+            if (fabs(fn->x[k] - first->x[k]) > 1e-6 * fabs(first->x[fn->n - 1]))
+                return sq_error(ctx, SQ_ERR_INPUT, "FRF %zu: frequency %zu (%g Hz) differs from "
+                                "the first FRF's (%g Hz)", i + 1, k + 1, fn->x[k], first->x[k]);
+    }
+    double hz = first->axis[0].data_type == 18 || first->axis[0].data_type == 0 ? 1.0 : NAN;
+    if (isnan(hz))
+        return sq_error(ctx, SQ_ERR_INPUT, "FRF abscissa has data type %d: expected 18 (frequency)",
+                        first->axis[0].data_type);
+    if (fmax <= 0)
+        fmax = INFINITY;
+    size_t k0 = 0, k1 = 0;
+    while (k0 < first->n && first->x[k0] < fmin)
+        k0++;
+    k1 = k0;
+    while (k1 < first->n && first->x[k1] <= fmax)
+        k1++;
+    if (k1 - k0 < 4)
+        return sq_error(ctx, SQ_ERR_INPUT, "only %zu frequency lines between %g and %g Hz: need at "
+                        "least 4 (the FRFs span %g to %g Hz)", k1 - k0, fmin, fmax, first->x[0],
+                        first->x[first->n - 1]);
+    sq_status st = sq_ema_frf_alloc(ctx, out, k1 - k0, nch);
+    if (st)
+        return st;
+    for (size_t k = k0; k < k1; k++)
+        out->freq[k - k0] = first->x[k];
+    size_t c = 0;
+    for (size_t i = 0; i < file->nfunctions; i++) {
+        const sq_uff_function *fn = &file->functions[i];
+        if (fn->func_type != SQ_UFF_FRF)
+            continue;
+        for (size_t k = k0; k < k1; k++)
+            out->h[c * out->nf + k - k0] = fn->y[k];
+        out->resp_node[c] = fn->resp_node;
+        out->resp_dir[c] = fn->resp_dir;
+        out->ref_node[c] = fn->ref_node;
+        out->ref_dir[c] = fn->ref_dir;
+        c++;
+    }
+    set_dofs(out);
+    int num = first->axis[1].data_type;
+    out->quantity = num == 12 ? SQ_EMA_ACCELERANCE : num == 11 ? SQ_EMA_MOBILITY : SQ_EMA_RECEPTANCE;
+    if (num != 8 && num != 11 && num != 12)
+        sq_log(ctx, SQ_LOG_WARNING, "FRF numerator data type %d is not displacement (8), velocity "
+               "(11) or acceleration (12): fitting it as a receptance", num);
+    for (int l = 0; l < 5; l++) {
+        const char *t = strstr(first->id[l], "tau_s=");
+        if (t)
+            out->exp_tau = atof(t + 6);
+    }
+    return SQ_OK;
+}

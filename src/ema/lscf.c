@@ -1,0 +1,309 @@
+/* lscf.c: poles by the least-squares complex-frequency-domain method (LSCF) with a
+ * common-denominator rational model in the z-domain basis Omega_r = exp(i w dt r),
+ * after Guillaume, Verboven, Vanlanduit, Van der Auweraer, Peeters, "A poly-reference
+ * implementation of the least-squares complex frequency-domain estimator", IMAC XXI (2003)
+ * and Peeters et al., "The PolyMAX frequency-domain method", Shock Vib. 11 (2004). */
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ema_impl.h"
+
+void sq_ema_lscf_defaults(sq_ema_lscf_options *opt)
+{
+    opt->order_min = 2;
+    opt->order_max = 40;
+    opt->order_step = 2;
+    opt->tol_freq = 0.01;
+    opt->tol_damp = 0.05;
+    opt->tol_mac = 0.98;
+    opt->zeta_max = 0.2;
+    opt->min_fraction = 0.3;
+}
+
+void sq_ema_stab_free(sq_ema_stab *stab)
+{
+    if (!stab)
+        return;
+    free(stab->poles);
+    free(stab->orders);
+    free(stab->sel);
+    memset(stab, 0, sizeof *stab);
+}
+
+double sq_ema_mac(const double complex *a, const double complex *b, size_t n)
+{
+    double complex ab = 0;
+    double aa = 0, bb = 0;
+    for (size_t i = 0; i < n; i++) {
+        ab += conj(a[i]) * b[i];
+        aa += creal(conj(a[i]) * a[i]);
+        bb += creal(conj(b[i]) * b[i]);
+    }
+    return aa > 0 && bb > 0 ? creal(ab * conj(ab)) / (aa * bb) : 0.0;
+}
+
+/* Toeplitz lags (d = 0..2n of s - r + n) of the reduced normal equations (Guillaume 2003
+ * eq. 9-12 with unit weights on each rms-normalised channel): the blocks are
+ * R(r,s) = sum_k cos(w_k dt (s-r)), S_c(r,s) = -Re sum_k H e^{i w_k dt (s-r)},
+ * T_c(r,s) = sum_k |H|^2 cos(w_k dt (s-r)). */
+typedef struct {
+    int n;           /* maximum order */
+    size_t nch;
+    double *r;       /* 2n+1 */
+    double *s, *t;   /* nch x (2n+1) */
+    double *scale;   /* nch channel weights (1 / rms) */
+} lscf_lags;
+
+static void lags_free(lscf_lags *L)
+{
+    free(L->r);
+    free(L->s);
+    free(L->t);
+    free(L->scale);
+}
+
+static sq_status lags_build(sq_ctx *ctx, const sq_ema_frf *frf, double dt, int n, lscf_lags *L)
+{
+    size_t nl = 2 * (size_t)n + 1;
+    L->n = n;
+    L->nch = frf->nch;
+    L->r = sq_calloc(ctx, nl, sizeof *L->r);
+    L->s = sq_calloc(ctx, nl * frf->nch, sizeof *L->s);
+    L->t = sq_calloc(ctx, nl * frf->nch, sizeof *L->t);
+    L->scale = sq_calloc(ctx, frf->nch, sizeof *L->scale);
+    if (!L->r || !L->s || !L->t || !L->scale)
+        return SQ_ERR_NOMEM;
+    for (size_t c = 0; c < frf->nch; c++) {
+        double e = 0;
+        for (size_t k = 0; k < frf->nf; k++)
+            e += creal(frf->h[c * frf->nf + k] * conj(frf->h[c * frf->nf + k]));
+        e = sqrt(e / (double)frf->nf);
+        L->scale[c] = e > 0 ? 1.0 / e : 1.0;
+    }
+    for (size_t k = 0; k < frf->nf; k++) {
+        double a = EMA_TWO_PI * frf->freq[k] * dt;
+        for (size_t d = 0; d < nl; d++) {
+            double lag = (double)d - n;
+            double complex e = cexp(I * a * lag);
+            L->r[d] += creal(e);
+            for (size_t c = 0; c < frf->nch; c++) {
+                double complex h = frf->h[c * frf->nf + k] * L->scale[c];
+                L->s[c * nl + d] -= creal(h * e);
+                L->t[c * nl + d] += creal(h * conj(h)) * creal(e);
+            }
+        }
+    }
+    return SQ_OK;
+}
+
+/* Denominator coefficients (alpha_m = 1) and numerators of order m: solves
+ * M alpha = 0 with M = sum_c (T_c - S_c' R^-1 S_c).  beta (nch x (m+1)) may be NULL. */
+static sq_status lscf_solve(sq_ctx *ctx, const lscf_lags *L, int m, double *alpha, double *beta)
+{
+    int p = m + 1, n = L->n;
+    size_t nl = 2 * (size_t)n + 1, pp = (size_t)p * (size_t)p;
+    double *R = malloc(pp * sizeof *R), *M = calloc(pp, sizeof *M);
+    double *S = malloc(pp * sizeof *S), *X = malloc(pp * sizeof *X);
+    sq_status st = SQ_OK;
+    if (!R || !M || !S || !X) {
+        st = sq_error(ctx, SQ_ERR_NOMEM, "out of memory");
+        goto done;
+    }
+    for (int r = 0; r < p; r++)
+        for (int s = 0; s < p; s++)
+            R[r * p + s] = L->r[s - r + n];
+    if (LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'U', p, R, p) != 0) {
+        st = sq_error(ctx, SQ_ERR_SINGULAR, "LSCF order %d: the frequency basis is rank deficient "
+                      "(too few frequency lines for this order)", m);
+        goto done;
+    }
+    for (size_t c = 0; c < L->nch; c++) {
+        const double *sc = L->s + c * nl, *tc = L->t + c * nl;
+        for (int r = 0; r < p; r++)
+            for (int s = 0; s < p; s++) {
+                S[r * p + s] = sc[s - r + n];
+                M[r * p + s] += tc[s - r + n];
+            }
+        memcpy(X, S, pp * sizeof *X);
+        LAPACKE_dpotrs(LAPACK_ROW_MAJOR, 'U', p, p, R, p, X, p); /* X = R^-1 S */
+        for (int r = 0; r < p; r++)
+            for (int s = 0; s < p; s++) {
+                double acc = 0;
+                for (int q = 0; q < p; q++)
+                    acc += S[q * p + r] * X[q * p + s];
+                M[r * p + s] -= acc;
+            }
+    }
+    /* alpha_m = 1: M[0:m,0:m] a = -M[0:m,m]. */
+    double *A = malloc((size_t)m * (size_t)m * sizeof *A);
+    lapack_int *ipiv = malloc((size_t)m * sizeof *ipiv);
+    if (!A || !ipiv) {
+        free(A);
+        free(ipiv);
+        st = sq_error(ctx, SQ_ERR_NOMEM, "out of memory");
+        goto done;
+    }
+    for (int r = 0; r < m; r++) {
+        for (int s = 0; s < m; s++)
+            A[r * m + s] = M[r * p + s];
+        alpha[r] = -M[r * p + m];
+    }
+    alpha[m] = 1;
+    int info = LAPACKE_dgesv(LAPACK_ROW_MAJOR, m, 1, A, m, ipiv, alpha, 1);
+    free(A);
+    free(ipiv);
+    if (info != 0) {
+        st = sq_error(ctx, SQ_ERR_SINGULAR, "LSCF order %d: reduced normal equations singular", m);
+        goto done;
+    }
+    if (beta) {
+        /* beta_c = -R^-1 S_c alpha (the numerator that minimises the cost for this alpha). */
+        for (size_t c = 0; c < L->nch; c++) {
+            const double *sc = L->s + c * nl;
+            double *b = beta + c * (size_t)p;
+            for (int r = 0; r < p; r++) {
+                double acc = 0;
+                for (int s = 0; s < p; s++)
+                    acc += sc[s - r + n] * alpha[s];
+                b[r] = -acc;
+            }
+            LAPACKE_dpotrs(LAPACK_ROW_MAJOR, 'U', p, 1, R, p, b, 1);
+        }
+    }
+done:
+    free(R);
+    free(M);
+    free(S);
+    free(X);
+    return st;
+}
+
+/* Roots of sum alpha_r z^r (alpha_m = 1) as eigenvalues of the companion matrix. */
+static sq_status poly_roots(sq_ctx *ctx, const double *alpha, int m, double complex *z)
+{
+    double *C = calloc((size_t)m * (size_t)m, sizeof *C);
+    double *wr = malloc((size_t)m * sizeof *wr), *wi = malloc((size_t)m * sizeof *wi);
+    sq_status st = SQ_OK;
+    if (!C || !wr || !wi) {
+        st = sq_error(ctx, SQ_ERR_NOMEM, "out of memory");
+    } else {
+        for (int j = 0; j < m; j++)
+            C[j] = -alpha[m - 1 - j];
+        for (int i = 1; i < m; i++)
+            C[i * m + i - 1] = 1;
+        if (LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'N', m, C, m, wr, wi, NULL, 1, NULL, 1) != 0)
+            st = sq_error(ctx, SQ_ERR_LIBRARY, "LSCF: companion-matrix eigenvalues failed");
+        else
+            for (int i = 0; i < m; i++)
+                z[i] = wr[i] + I * wi[i];
+    }
+    free(C);
+    free(wr);
+    free(wi);
+    return st;
+}
+
+typedef struct {
+    sq_ema_pole pole;
+    double complex *vec; /* nch */
+} cand;
+
+sq_status sq_ema_lscf(sq_ctx *ctx, const sq_ema_frf *frf, const sq_ema_lscf_options *opt,
+                      sq_ema_stab *out)
+{
+    memset(out, 0, sizeof *out);
+    int nmax = opt->order_max, step = opt->order_step > 0 ? opt->order_step : 1;
+    if (opt->order_min < 1 || nmax < opt->order_min)
+        return sq_error(ctx, SQ_ERR_INPUT, "model orders %d..%d: need 1 <= order_min <= order_max",
+                        opt->order_min, nmax);
+    if ((size_t)nmax + 1 > frf->nf)
+        return sq_error(ctx, SQ_ERR_INPUT, "model order %d exceeds what the data support: at most "
+                        "%zu with %zu frequency lines in the band", nmax, frf->nf - 1, frf->nf);
+    double fhi = frf->freq[frf->nf - 1], flo = frf->freq[0];
+    double dt = 1.0 / (2.0 * fhi);
+    lscf_lags L = {0};
+    double *alpha = malloc(((size_t)nmax + 1) * sizeof *alpha);
+    double *beta = malloc(((size_t)nmax + 1) * frf->nch * sizeof *beta);
+    double complex *z = malloc(((size_t)nmax + 1) * sizeof *z);
+    size_t cap = 0, nc = 0, prev0 = 0, prev1 = 0;
+    cand *cs = NULL;
+    sq_status st = (!alpha || !beta || !z) ? sq_error(ctx, SQ_ERR_NOMEM, "out of memory")
+                                           : lags_build(ctx, frf, dt, nmax, &L);
+    out->orders = st ? NULL : sq_calloc(ctx, (size_t)(nmax / step + 2), sizeof(int));
+    if (!st && !out->orders)
+        st = SQ_ERR_NOMEM;
+    for (int m = opt->order_min; !st && m <= nmax; m += step) {
+        if ((st = lscf_solve(ctx, &L, m, alpha, beta)) || (st = poly_roots(ctx, alpha, m, z)))
+            break;
+        out->orders[out->norders++] = m;
+        size_t here0 = nc;
+        for (int i = 0; i < m; i++) {
+            double complex lam = clog(z[i]) / dt;
+            double wn = cabs(lam), f = wn / EMA_TWO_PI, zeta = -creal(lam) / wn;
+            if (!(cimag(lam) > 0) || f < flo || f > fhi || !(zeta > 0) || zeta >= opt->zeta_max)
+                continue;
+            if (nc == cap) {
+                cap = cap ? 2 * cap : 64;
+                cand *g = realloc(cs, cap * sizeof *g);
+                if (!g) {
+                    st = sq_error(ctx, SQ_ERR_NOMEM, "out of memory");
+                    break;
+                }
+                cs = g;
+            }
+            cand *c = &cs[nc];
+            c->vec = malloc(frf->nch * sizeof *c->vec);
+            if (!c->vec) {
+                st = sq_error(ctx, SQ_ERR_NOMEM, "out of memory");
+                break;
+            }
+            nc++;
+            c->pole = (sq_ema_pole){m, lam, f, zeta, 0};
+            for (size_t ch = 0; ch < frf->nch; ch++) {
+                double complex acc = 0, zp = 1;
+                for (int r = 0; r <= m; r++, zp *= z[i])
+                    acc += beta[ch * ((size_t)m + 1) + (size_t)r] * zp;
+                c->vec[ch] = acc / L.scale[ch];
+            }
+            /* Stability against the nearest pole of the previous order. */
+            size_t best = SIZE_MAX;
+            for (size_t j = prev0; j < prev1; j++)
+                if (best == SIZE_MAX || fabs(cs[j].pole.freq_hz - f) < fabs(cs[best].pole.freq_hz - f))
+                    best = j;
+            if (best != SIZE_MAX) {
+                const sq_ema_pole *q = &cs[best].pole;
+                if (fabs(q->freq_hz - f) <= opt->tol_freq * f)
+                    c->pole.flags |= SQ_EMA_STAB_FREQ;
+                if (fabs(q->zeta - zeta) <= opt->tol_damp * zeta)
+                    c->pole.flags |= SQ_EMA_STAB_DAMP;
+                if (sq_ema_mac(c->vec, cs[best].vec, frf->nch) >= opt->tol_mac)
+                    c->pole.flags |= SQ_EMA_STAB_VEC;
+            }
+        }
+        prev0 = here0;
+        prev1 = nc;
+        if (!st)
+            st = sq_progress(ctx, (double)(m - opt->order_min + 1) / (nmax - opt->order_min + 1),
+                             "LSCF model orders");
+    }
+    if (!st) {
+        out->poles = sq_calloc(ctx, nc ? nc : 1, sizeof *out->poles);
+        if (!out->poles)
+            st = SQ_ERR_NOMEM;
+        for (size_t i = 0; !st && i < nc; i++)
+            out->poles[i] = cs[i].pole;
+        out->npoles = st ? 0 : nc;
+    }
+    for (size_t i = 0; i < nc; i++)
+        free(cs[i].vec);
+    free(cs);
+    lags_free(&L);
+    free(alpha);
+    free(beta);
+    free(z);
+    if (st)
+        sq_ema_stab_free(out);
+    return st;
+}
