@@ -1,0 +1,154 @@
+/* element.c: 8-node trilinear and 20-node serendipity isoparametric hexahedra for isotropic
+ * linear elasticity, stiffness and consistent mass by full Gauss-Legendre integration
+ * (Zienkiewicz, Taylor and Zhu, The Finite Element Method, 7th ed., 2013, sec. 6.5 and
+ * 16.2; node order and integration as CalculiX C3D8/C3D20, ccx manual sec. 6.2). */
+#include <math.h>
+#include <string.h>
+
+#include "fem_impl.h"
+
+/* Natural coordinates of the nodes, CalculiX/Abaqus order. */
+static const signed char NODE20[20][3] = {
+    {-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}, {-1, -1, 1}, {1, -1, 1}, {1, 1, 1},
+    {-1, 1, 1},   {0, -1, -1}, {1, 0, -1}, {0, 1, -1},  {-1, 0, -1}, {0, -1, 1}, {1, 0, 1},
+    {0, 1, 1},    {-1, 0, 1},  {-1, -1, 0}, {1, -1, 0}, {1, 1, 0},   {-1, 1, 0}};
+
+const signed char (*sq_fem_natural_nodes(void))[3] { return NODE20; }
+
+void sq_fem_shape(int nn, const double xi[3], double *N, double (*dN)[3])
+{
+    for (int a = 0; a < nn; a++) {
+        const signed char *c = NODE20[a];
+        double s[3], ds[3]; /* the 1-D factor in each direction and its derivative */
+        if (nn == 8) {
+            for (int k = 0; k < 3; k++) {
+                s[k] = 0.5 * (1 + c[k] * xi[k]);
+                ds[k] = 0.5 * c[k];
+            }
+            N[a] = s[0] * s[1] * s[2];
+            dN[a][0] = ds[0] * s[1] * s[2];
+            dN[a][1] = s[0] * ds[1] * s[2];
+            dN[a][2] = s[0] * s[1] * ds[2];
+            continue;
+        }
+        int zero = -1;
+        for (int k = 0; k < 3; k++) {
+            if (c[k] == 0) {
+                zero = k;
+                s[k] = 1 - xi[k] * xi[k];
+                ds[k] = -2 * xi[k];
+            } else {
+                s[k] = 1 + c[k] * xi[k];
+                ds[k] = c[k];
+            }
+        }
+        if (zero < 0) { /* corner: (1/8) prod(1 + c xi) (sum c xi - 2) */
+            double t = c[0] * xi[0] + c[1] * xi[1] + c[2] * xi[2] - 2;
+            double p = s[0] * s[1] * s[2];
+            N[a] = 0.125 * p * t;
+            dN[a][0] = 0.125 * (ds[0] * s[1] * s[2] * t + p * c[0]);
+            dN[a][1] = 0.125 * (s[0] * ds[1] * s[2] * t + p * c[1]);
+            dN[a][2] = 0.125 * (s[0] * s[1] * ds[2] * t + p * c[2]);
+        } else {        /* mid-side: (1/4) (1 - xi_k^2) prod_{other} (1 + c xi) */
+            N[a] = 0.25 * s[0] * s[1] * s[2];
+            dN[a][0] = 0.25 * ds[0] * s[1] * s[2];
+            dN[a][1] = 0.25 * s[0] * ds[1] * s[2];
+            dN[a][2] = 0.25 * s[0] * s[1] * ds[2];
+        }
+    }
+}
+
+/* Gauss-Legendre points and weights on [-1, 1]. */
+static int gauss_rule(int nn, const double **pt, const double **wt)
+{
+    static const double p2[2] = {-0.57735026918962576451, 0.57735026918962576451};
+    static const double w2[2] = {1, 1};
+    static const double p3[3] = {-0.77459666924148337704, 0, 0.77459666924148337704};
+    static const double w3[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
+    *pt = nn == 8 ? p2 : p3;
+    *wt = nn == 8 ? w2 : w3;
+    return nn == 8 ? 2 : 3;
+}
+
+sq_status sq_fem_element(sq_ctx *ctx, int nn, const double *xyz, const sq_material *mat,
+                         double *Ke, double *Me)
+{
+    if (nn != 8 && nn != 20)
+        return sq_error(ctx, SQ_ERR_INPUT, "fem: element with %d nodes (want 8 or 20)", nn);
+    int nd = 3 * nn;
+    double E = mat->youngs_modulus, nu = mat->poisson_ratio, rho = mat->density;
+    double lam = E * nu / ((1 + nu) * (1 - 2 * nu)), mu = E / (2 * (1 + nu));
+    if (Ke)
+        memset(Ke, 0, sizeof(double) * (size_t)nd * (size_t)nd);
+    if (Me)
+        memset(Me, 0, sizeof(double) * (size_t)nd * (size_t)nd);
+    const double *pt, *wt;
+    int ng = gauss_rule(nn, &pt, &wt);
+    double N[20], dN[20][3], G[20][3];
+    for (int gi = 0; gi < ng; gi++)
+        for (int gj = 0; gj < ng; gj++)
+            for (int gk = 0; gk < ng; gk++) {
+                double xi[3] = {pt[gi], pt[gj], pt[gk]};
+                sq_fem_shape(nn, xi, N, dN);
+                double J[3][3] = {{0}}; /* J[k][l] = d x_l / d xi_k */
+                for (int a = 0; a < nn; a++)
+                    for (int k = 0; k < 3; k++)
+                        for (int l = 0; l < 3; l++)
+                            J[k][l] += dN[a][k] * xyz[3 * a + l];
+                double det = J[0][0] * (J[1][1] * J[2][2] - J[1][2] * J[2][1]) -
+                             J[0][1] * (J[1][0] * J[2][2] - J[1][2] * J[2][0]) +
+                             J[0][2] * (J[1][0] * J[2][1] - J[1][1] * J[2][0]);
+                if (!(det > 0))
+                    return sq_error(ctx, SQ_ERR_INPUT,
+                                    "fem: element Jacobian %g <= 0 (inverted or degenerate "
+                                    "element)", det);
+                double inv[3][3] = {
+                    {(J[1][1] * J[2][2] - J[1][2] * J[2][1]) / det,
+                     (J[0][2] * J[2][1] - J[0][1] * J[2][2]) / det,
+                     (J[0][1] * J[1][2] - J[0][2] * J[1][1]) / det},
+                    {(J[1][2] * J[2][0] - J[1][0] * J[2][2]) / det,
+                     (J[0][0] * J[2][2] - J[0][2] * J[2][0]) / det,
+                     (J[0][2] * J[1][0] - J[0][0] * J[1][2]) / det},
+                    {(J[1][0] * J[2][1] - J[1][1] * J[2][0]) / det,
+                     (J[0][1] * J[2][0] - J[0][0] * J[2][1]) / det,
+                     (J[0][0] * J[1][1] - J[0][1] * J[1][0]) / det}};
+                /* G_a = dN_a/dx = J^-1 dN_a/dxi (inv[l][k] = d xi_k / d x_l) */
+                for (int a = 0; a < nn; a++)
+                    for (int l = 0; l < 3; l++)
+                        G[a][l] = inv[l][0] * dN[a][0] + inv[l][1] * dN[a][1] +
+                                  inv[l][2] * dN[a][2];
+                double w = wt[gi] * wt[gj] * wt[gk] * det;
+                for (int b = 0; b < nn; b++)
+                    for (int a = 0; a <= b; a++) {
+                        if (Ke) {
+                            double dot = G[a][0] * G[b][0] + G[a][1] * G[b][1] +
+                                         G[a][2] * G[b][2];
+                            for (int j = 0; j < 3; j++)
+                                for (int i = 0; i < 3; i++) {
+                                    double v = lam * G[a][i] * G[b][j] + mu * G[a][j] * G[b][i];
+                                    if (i == j)
+                                        v += mu * dot;
+                                    Ke[(size_t)(3 * a + i) + (size_t)(3 * b + j) * nd] += w * v;
+                                }
+                        }
+                        if (Me) {
+                            double m = w * rho * N[a] * N[b];
+                            for (int i = 0; i < 3; i++)
+                                Me[(size_t)(3 * a + i) + (size_t)(3 * b + i) * nd] += m;
+                        }
+                    }
+            }
+    /* Mirror the upper node blocks (a <= b) into the lower ones. */
+    for (int b = 0; b < nn; b++)
+        for (int a = 0; a < b; a++)
+            for (int j = 0; j < 3; j++)
+                for (int i = 0; i < 3; i++) {
+                    size_t up = (size_t)(3 * a + i) + (size_t)(3 * b + j) * nd;
+                    size_t lo = (size_t)(3 * b + j) + (size_t)(3 * a + i) * nd;
+                    if (Ke)
+                        Ke[lo] = Ke[up];
+                    if (Me)
+                        Me[lo] = Me[up];
+                }
+    return SQ_OK;
+}

@@ -1,0 +1,109 @@
+/* modes.c: sq_fem_modes_solve: assemble, eigensolve (sq_eigen, shift-invert below the
+ * spectrum), expand to nodal displacements, set the free-free rigid-body modes apart and
+ * classify the elastic ones. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fem_impl.h"
+
+void sq_fem_defaults(sq_fem_options *opt)
+{
+    opt->count = 20;
+    opt->fmin_hz = 0;
+    opt->fmax_hz = 0;
+    opt->tol = 1e-12;
+}
+
+void sq_fem_modes_free(sq_fem_modes *m)
+{
+    if (!m)
+        return;
+    free(m->modes);
+    free(m->shapes);
+    free(m->rigid);
+    free(m->rigid_shapes);
+    memset(m, 0, sizeof *m);
+}
+
+sq_status sq_fem_modes_solve(sq_ctx *ctx, const sq_fem_mesh *mesh, const sq_material *mat,
+                             const sq_fem_options *opt, sq_fem_modes *out)
+{
+    memset(out, 0, sizeof *out);
+    cholmod_common cc;
+    cholmod_start(&cc);
+    cc.print = 0;
+    sq_fem_system sys = {0};
+    sq_eigen_result er = {0};
+    sq_status st = sq_progress(ctx, 0, "assembly");
+    if (st == SQ_OK)
+        st = sq_fem_assemble(ctx, mesh, mat, &cc, &sys);
+    if (st != SQ_OK)
+        goto done;
+    size_t nfixed = 0;
+    for (size_t n = 0; n < mesh->nnodes; n++)
+        nfixed += mesh->fixed[n];
+    size_t nrigid = nfixed == 0 ? 6 : 0;
+    out->nnodes = mesh->nnodes;
+    out->dofs = sys.ndof;
+    sq_eigen_options eo;
+    sq_eigen_defaults(&eo);
+    eo.tol = opt->tol;
+    if (opt->fmax_hz > 0) {
+        eo.fmin_hz = opt->fmin_hz;
+        eo.fmax_hz = opt->fmax_hz;
+    } else {
+        if (opt->count == 0 || opt->count + nrigid > sys.ndof) {
+            st = sq_error(ctx, SQ_ERR_INPUT,
+                          "fem: %zu modes requested of a model with %zu DOFs (accepted 1 to "
+                          "%zu)",
+                          opt->count, sys.ndof, sys.ndof > nrigid ? sys.ndof - nrigid : 0);
+            goto done;
+        }
+        eo.count = opt->count + nrigid;
+    }
+    st = sq_progress(ctx, 0.2, "eigensolution");
+    if (st == SQ_OK)
+        st = sq_eigen_solve(ctx, sys.K, sys.M, &cc, &eo, &er);
+    if (st != SQ_OK && st != SQ_ERR_NOCONV)
+        goto done;
+    /* The rigid-body pairs of a free-free rotor are the lowest six (their frequencies are
+     * rounding: some 1e-8 of the elastic ones). */
+    size_t r = er.count < nrigid ? er.count : nrigid;
+    if (opt->fmax_hz > 0 && opt->fmin_hz > 0)
+        r = 0; /* a band above zero holds none */
+    out->rigid_count = r;
+    out->count = er.count - r;
+    size_t nd = 3 * mesh->nnodes;
+    out->modes = sq_calloc(ctx, out->count + 1, sizeof(sq_fem_mode));
+    out->shapes = sq_calloc(ctx, (out->count + 1) * nd, sizeof(double));
+    out->rigid = sq_calloc(ctx, r + 1, sizeof(sq_fem_mode));
+    out->rigid_shapes = sq_calloc(ctx, (r + 1) * nd, sizeof(double));
+    if (!out->modes || !out->shapes || !out->rigid || !out->rigid_shapes) {
+        st = SQ_ERR_NOMEM;
+        goto done;
+    }
+    for (size_t k = 0; k < er.count; k++) {
+        int rigid = k < r;
+        sq_fem_mode *md = rigid ? &out->rigid[k] : &out->modes[k - r];
+        double *u = rigid ? out->rigid_shapes + k * nd : out->shapes + (k - r) * nd;
+        const double *x = er.vectors + k * er.n;
+        for (size_t i = 0; i < nd; i++)
+            u[i] = sys.dof[i] >= 0 ? x[sys.dof[i]] : 0;
+        md->frequency_hz = sqrt(fmax(er.omega2[k], 0)) / SQ_TWO_PI;
+        md->residual = er.residual[k];
+        sq_fem_classify(mesh, u, md);
+        if (rigid)
+            md->family = SQ_FEM_RIGID;
+    }
+done:
+    sq_eigen_result_free(&er);
+    sq_fem_system_free(&sys, &cc);
+    cholmod_finish(&cc);
+    if (st != SQ_OK && st != SQ_ERR_NOCONV) {
+        sq_fem_modes_free(out);
+    } else if (st == SQ_OK) {
+        st = sq_progress(ctx, 1, "eigensolution");
+    }
+    return st;
+}
