@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config python3   # python3: JSON checks in the CLI tests
   libgsl-dev                       # Bessel functions, roots, quadrature
   liblapacke-dev libopenblas-dev   # dense eigenproblems
   libsuitesparse-dev               # CHOLMOD, UMFPACK
