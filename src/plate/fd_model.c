@@ -155,7 +155,7 @@ void sq_fd_apply_row(const sq_fd_model *m, const double *x, size_t iu, double *y
 void sq_fd_apply(const sq_fd_model *m, const double *x, double *y)
 {
     long nu = (long)m->nu;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (m->n > 32768)
     for (long iu = 0; iu < nu; iu++)
         sq_fd_apply_row(m, x, (size_t)iu, y + iu * (long)m->nt);
 }

@@ -145,7 +145,7 @@ static double cd_step(const sq_fd_model *m, const double *w, double *wold, doubl
 {
     long nu = (long)m->nu, nt = (long)m->nt;
     double kd = k * m->rigidity, inv = 1 / (1 + a), big = 0;
-#pragma omp parallel for schedule(static) reduction(max : big)
+#pragma omp parallel for schedule(static) reduction(max : big) if (nu * nt > 32768)
     for (long iu = 0; iu < nu; iu++) {
         double *aw = rowbuf + (size_t)iu * (size_t)nt;
         sq_fd_apply_row(m, w, (size_t)iu, aw);
