@@ -42,22 +42,20 @@ static void sort_indices(const sq_measured_mode *m, size_t n, size_t *idx)
 static double assign_at_scale(const double *d, size_t n, size_t nm, double c, size_t *choice,
                               double *cost, size_t *from)
 {
-    for (size_t i = 0; i < n; i++)
+    for (size_t i = 0; i < n; i++) {
+        /* best = min over k < j of the previous row, kept as j advances */
+        double best = i == 0 ? 0 : INFINITY;
+        size_t arg = 0;
         for (size_t j = 0; j < nm; j++) {
+            if (i > 0 && j > 0 && cost[(i - 1) * nm + j - 1] < best) {
+                best = cost[(i - 1) * nm + j - 1];
+                arg = j - 1;
+            }
             double e = c - d[i * nm + j];
-            double best = INFINITY;
-            size_t arg = 0;
-            if (i == 0)
-                best = 0;
-            else
-                for (size_t k = 0; k < j; k++)
-                    if (cost[(i - 1) * nm + k] < best) {
-                        best = cost[(i - 1) * nm + k];
-                        arg = k;
-                    }
             cost[i * nm + j] = best + e * e;
             from[i * nm + j] = arg;
         }
+    }
     size_t j = 0;
     for (size_t k = 1; k < nm; k++)
         if (cost[(n - 1) * nm + k] < cost[(n - 1) * nm + j])

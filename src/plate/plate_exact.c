@@ -225,8 +225,7 @@ static int accept_root(det_problem *p, double lambda, mode_list *out)
     double ratio = null_vector(p, lambda, m.coef);
     if (!(ratio < 1e-7))
         return 1; /* a pole or a spurious sign change: not a mode */
-    normalise_and_count(&m, p->disc);
-    return push_mode(out, &m);
+    return push_mode(out, &m); /* shapes are normalised once the list is final */
 }
 
 /* Golden-section search for a minimum of |det| in [lo, hi] (for two close roots that
@@ -261,7 +260,7 @@ static sq_status roots_for_n(sq_ctx *ctx, det_problem *p, double lam_lo, double 
 {
     const sq_disc *d = p->disc;
     double width = d->outer_radius / (d->outer_radius - d->inner_radius);
-    double step = fmin(0.02, 0.01 * M_PI * width);
+    double step = fmin(0.05, 0.01 * M_PI * width); /* ~100 samples per root spacing */
     double x0 = lam_lo, f0 = det_at(x0, p);
     double xm = x0, fm = f0; /* previous sample, for local minima of |det| */
     for (double x1 = x0 + step; x0 < lam_hi; x1 += step) {
@@ -366,6 +365,8 @@ sq_status sq_plate_modes_exact(sq_ctx *ctx, const sq_disc *d, const sq_plate_opt
     qsort(l.modes, l.count, sizeof *l.modes, by_frequency);
     if (opt->count > 0 && l.count > opt->count)
         l.count = opt->count;
+    for (size_t i = 0; i < l.count; i++)
+        normalise_and_count(&l.modes[i], d);
     out->modes = l.modes;
     out->count = l.count;
     sq_status s = rigid_modes(ctx, d, out);
@@ -392,6 +393,8 @@ sq_status sq_plate_modes_of_order(sq_ctx *ctx, const sq_disc *d, int n, size_t c
         lo = hi;
         hi *= 1.5;
     }
+    for (size_t i = 0; i < count; i++)
+        normalise_and_count(&l.modes[i], d);
     out->modes = l.modes;
     out->count = count;
     return SQ_OK;

@@ -1,4 +1,4 @@
-# lib.sh: helpers of the command-line answer tests (sourced).  $SQUEAL is the built tool.
+# lib.bash: helpers of the command-line answer tests (sourced).  $SQUEAL is the built tool.
 set -u
 : "${SQUEAL:?SQUEAL must name the built squeal}"
 : "${SQ_SOURCE_DIR:=.}"

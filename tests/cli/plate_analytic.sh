@@ -1,6 +1,6 @@
 # plate_analytic.sh: "squeal modes --method analytic" and "squeal fit" from the command line:
 # table, JSON, CSV and plot outputs, --set, and every bad-input case of the issue.
-. "$(dirname "$0")/lib.sh"
+. "$(dirname "$0")/lib.bash"
 ROTOR="$EX/thesis-rotor.ini"
 
 run --version
