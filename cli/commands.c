@@ -3,9 +3,11 @@
 
 extern const sq_cli_command sq_cmd_modes;
 extern const sq_cli_command sq_cmd_fit;
+extern const sq_cli_command sq_cmd_cea;
 
 const sq_cli_command *const sq_cli_commands[] = {
     &sq_cmd_modes,
     &sq_cmd_fit,
+    &sq_cmd_cea,
     NULL,
 };

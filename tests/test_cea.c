@@ -8,6 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <cholmod.h>
+
 #include "sq_test.h"
 #include "squeal/sq_cea.h"
 
@@ -34,11 +36,11 @@ static sq_cea_system *system_of(sq_ctx *ctx, size_t n, const double *M, const do
     sq_cea_system *sys;
     if (sq_cea_system_create(ctx, &sys) != SQ_OK)
         return NULL;
-    sys->M = sparse_of(M, n, &sys->cc);
-    sys->K = sparse_of(K, n, &sys->cc);
-    sys->C = C ? sparse_of(C, n, &sys->cc) : NULL;
-    sys->F = F ? sparse_of(F, n, &sys->cc) : NULL;
-    sys->G = G ? sparse_of(G, n, &sys->cc) : NULL;
+    sys->M = sparse_of(M, n, sys->cc);
+    sys->K = sparse_of(K, n, sys->cc);
+    sys->C = C ? sparse_of(C, n, sys->cc) : NULL;
+    sys->F = F ? sparse_of(F, n, sys->cc) : NULL;
+    sys->G = G ? sparse_of(G, n, sys->cc) : NULL;
     if (sq_cea_system_check(ctx, sys) != SQ_OK) {
         fprintf(stderr, "system check: %s\n", sq_ctx_last_error(ctx));
         sq_cea_system_free(sys);

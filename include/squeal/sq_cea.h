@@ -6,7 +6,6 @@
 
 #include <complex.h>
 #include <stddef.h>
-#include <cholmod.h>
 
 #include "sq_config.h"
 #include "sq_core.h"
@@ -14,6 +13,10 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+/* CHOLMOD types, declared here so that callers need not include cholmod.h. */
+struct cholmod_sparse_struct;
+struct cholmod_common_struct;
 
 /* ---- the linear system ---------------------------------------------------------------- */
 
@@ -23,12 +26,12 @@ extern "C" {
  * (the reduction basis uses its symmetric part, the projection uses K itself). */
 typedef struct {
     size_t n;              /* order (degrees of freedom) */
-    cholmod_sparse *M;     /* mass, kg */
-    cholmod_sparse *K;     /* stiffness (with contact and support springs), N/m */
-    cholmod_sparse *C;     /* viscous damping, N s/m, or NULL */
-    cholmod_sparse *F;     /* stiffness added per unit friction coefficient, N/m, or NULL */
-    cholmod_sparse *G;     /* damping added per unit friction coefficient, N s/m, or NULL */
-    cholmod_common cc;     /* the CHOLMOD workspace every matrix above belongs to */
+    struct cholmod_sparse_struct *M; /* mass, kg */
+    struct cholmod_sparse_struct *K; /* stiffness (with contact and support springs), N/m */
+    struct cholmod_sparse_struct *C; /* viscous damping, N s/m, or NULL */
+    struct cholmod_sparse_struct *F; /* stiffness added per unit friction coefficient, N/m */
+    struct cholmod_sparse_struct *G; /* damping added per unit friction coefficient, N s/m */
+    struct cholmod_common_struct *cc; /* CHOLMOD workspace (owned) the matrices belong to */
     /* Optional geometry for mode-shape output (3 DOFs per node, x y z order): */
     size_t nnodes;         /* 0 when the system has no geometry */
     double *coords;        /* 3 x nnodes, m */

@@ -45,7 +45,7 @@ static void project(const cholmod_sparse *A, const double *Phi, size_t n, size_t
 sq_status sq_cea_basis(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *opt,
                        sq_cea_result *r, double *proj[4])
 {
-    cholmod_common *cc = &sys->cc;
+    cholmod_common *cc = sys->cc;
     size_t n = sys->n;
     /* The basis comes from the symmetric part (K + K')/2: friction lives in F, but a
      * user's K may carry round-off asymmetry. */

@@ -4,6 +4,8 @@
 
 #include <complex.h>
 
+#include <cholmod.h>
+
 #include "squeal/sq_cea.h"
 
 /* pi (M_PI is POSIX/XSI, not C11). */
@@ -21,6 +23,13 @@ sq_status sq_cea_basis(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *op
 sq_status sq_cea_reduced_solve(sq_ctx *ctx, const double *Kr, const double *Cr,
                                const double *Fr, const double *Gr, size_t N, double mu,
                                const sq_cea_options *opt, sq_cea_step *out);
+
+/* The modes of a real eigendecomposition (LAPACK dgeev: beta NULL; dggev: beta): one
+ * s = scale (wr + i wi) / beta of each conjugate pair with omega > 0 and each real s > 0,
+ * with the first dim rows of its vector (vr is n2 x n2).  Fills out's modes and vectors. */
+sq_status sq_cea_collect(sq_ctx *ctx, size_t n2, const double *wr, const double *wi,
+                         const double *beta, const double *vr, size_t dim, double scale,
+                         const sq_cea_options *opt, sq_cea_step *out);
 
 /* Full-space solver state (opaque): UMFPACK + ARPACK dnaupd. */
 sq_status sq_cea_full_solve(sq_ctx *ctx, sq_cea_system *sys, double mu,

@@ -2,12 +2,14 @@
  * ARPACK's implicitly restarted Arnoldi (dnaupd, mode 1) on the shift-invert operator
  * (A - sigma B)^-1 B of the state pencil A = [0 I; -S -D], B = [I 0; 0 M], applied through
  * one UMFPACK LU of the n x n matrix Q = sigma^2 M + sigma D + S (Lehoucq, Sorensen and Yang,
- * ARPACK Users' Guide, SIAM 1998, sec. 3.2; Tisseur and Meerbergen, SIAM Review 43, 2001). */
+ * ARPACK Users' Guide, SIAM 1998, sec. 3.2; Tisseur and Meerbergen, SIAM Review 43, 2001).
+ * Models too small for Arnoldi (2n <= 2 modes + 2) take the dense QZ path (LAPACK dggev). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include <arpack.h>
+#include <lapacke.h>
 #include <umfpack.h>
 
 #include "cea_impl.h"
@@ -58,7 +60,7 @@ static int apply(shift_invert *op, const double *x, double *y)
 static sq_status setup(sq_ctx *ctx, sq_cea_system *sys, double mu, double sigma,
                        shift_invert *op)
 {
-    cholmod_common *cc = &sys->cc;
+    cholmod_common *cc = sys->cc;
     memset(op, 0, sizeof *op);
     op->n = sys->n;
     op->sigma = sigma;
@@ -111,6 +113,63 @@ static void teardown(shift_invert *op, cholmod_common *cc)
     free(op->tmp);
 }
 
+/* Dense column-major copy of A (n x n) scaled by s, added into X at (r0, c0) of an ld grid. */
+static void put(const cholmod_sparse *A, double s, double *X, size_t ld, size_t r0, size_t c0)
+{
+    if (!A)
+        return;
+    const int *Ap = A->p, *Ai = A->i;
+    const double *Ax = A->x;
+    for (size_t j = 0; j < A->ncol; j++)
+        for (int k = Ap[j]; k < Ap[j + 1]; k++)
+            X[(r0 + (size_t)Ai[k]) + (c0 + j) * ld] += s * Ax[k];
+}
+
+/* Every eigenpair of the state pencil (A, B) by QZ; keeps omega > 0 and real s > 0. */
+static sq_status dense_solve(sq_ctx *ctx, sq_cea_system *sys, double mu,
+                             const sq_cea_options *opt, sq_cea_step *out)
+{
+    size_t n = sys->n, n2 = 2 * n;
+    double *A = sq_calloc(ctx, n2 * n2, sizeof *A), *B = sq_calloc(ctx, n2 * n2, sizeof *B);
+    double *ar = sq_calloc(ctx, n2, sizeof *ar), *ai = sq_calloc(ctx, n2, sizeof *ai);
+    double *be = sq_calloc(ctx, n2, sizeof *be), *vr = sq_calloc(ctx, n2 * n2, sizeof *vr);
+    sq_status st = SQ_OK;
+    if (!A || !B || !ar || !ai || !be || !vr) {
+        st = SQ_ERR_NOMEM;
+        goto done;
+    }
+    for (size_t i = 0; i < n; i++) {
+        A[i + (n + i) * n2] = 1;
+        B[i + i * n2] = 1;
+    }
+    put(sys->K, -1, A, n2, n, 0);
+    put(sys->F, -mu, A, n2, n, 0);
+    put(sys->C, -1, A, n2, n, n);
+    put(sys->G, -mu, A, n2, n, n);
+    put(sys->M, 1, B, n2, n, n);
+    lapack_int info = LAPACKE_dggev(LAPACK_COL_MAJOR, 'N', 'V', (lapack_int)n2, A,
+                                    (lapack_int)n2, B, (lapack_int)n2, ar, ai, be, NULL, 1, vr,
+                                    (lapack_int)n2);
+    if (info != 0) {
+        st = sq_error(ctx, info < 0 ? SQ_ERR_LIBRARY : SQ_ERR_NOCONV,
+                      "cea: LAPACK dggev failed at mu = %g (info %d)", mu, (int)info);
+        goto done;
+    }
+    st = sq_cea_collect(ctx, n2, ar, ai, be, vr, n, 1.0, opt, out);
+    if (st == SQ_OK)
+        st = sq_cea_step_finish(ctx, out, opt);
+done:
+    free(A);
+    free(B);
+    free(ar);
+    free(ai);
+    free(be);
+    free(vr);
+    if (st != SQ_OK)
+        sq_cea_step_free(out);
+    return st;
+}
+
 sq_status sq_cea_full_solve(sq_ctx *ctx, sq_cea_system *sys, double mu,
                             const sq_cea_options *opt, sq_cea_step *out)
 {
@@ -119,10 +178,7 @@ sq_status sq_cea_full_solve(sq_ctx *ctx, sq_cea_system *sys, double mu,
     size_t n = sys->n, n2 = 2 * n;
     int nev = (int)(2 * opt->modes);
     if ((size_t)nev + 2 > n2)
-        return sq_error(ctx, SQ_ERR_INPUT,
-                        "cea: the full-space solver finds at most %zu complex modes of this "
-                        "%zu-DOF model ([cea] modes = %zu)", n2 > 2 ? (n2 - 2) / 2 : 0, n,
-                        opt->modes);
+        return dense_solve(ctx, sys, mu, opt, out);
     int ncv = nev + 20 > 2 * nev + 1 ? nev + 20 : 2 * nev + 1;
     if ((size_t)ncv > n2)
         ncv = (int)n2;
@@ -202,7 +258,7 @@ sq_status sq_cea_full_solve(sq_ctx *ctx, sq_cea_system *sys, double mu,
     out->count = c;
     if (st == SQ_OK)
         st = sq_cea_step_finish(ctx, out, opt);
-    teardown(&op, &sys->cc);
+    teardown(&op, sys->cc);
     free(resid);
     free(V);
     free(workd);

@@ -47,6 +47,42 @@ static void participation(sq_cea_mode *m, const double complex *q, size_t N)
     }
 }
 
+sq_status sq_cea_collect(sq_ctx *ctx, size_t n2, const double *wr, const double *wi,
+                         const double *beta, const double *vr, size_t dim, double scale,
+                         const sq_cea_options *opt, sq_cea_step *out)
+{
+    /* Keep one eigenvalue of each conjugate pair (omega > 0) and every real eigenvalue
+     * s > 0 (a divergence instability); real s <= 0 (overdamped) carry no oscillation;
+     * beta = 0 is an infinite eigenvalue. */
+    size_t keep = 0;
+    for (size_t j = 0; j < n2; j++)
+        if ((!beta || beta[j] != 0) && (wi[j] > 0 || (wi[j] == 0 && wr[j] > 0)))
+            keep++;
+    out->modes = sq_calloc(ctx, keep ? keep : 1, sizeof *out->modes);
+    out->vectors = sq_calloc(ctx, (keep ? keep : 1) * dim, sizeof *out->vectors);
+    if (!out->modes || !out->vectors)
+        return SQ_ERR_NOMEM;
+    out->dim = dim;
+    size_t c = 0;
+    for (size_t j = 0; j < n2; j++) {
+        int pair = wi[j] != 0;
+        if ((!beta || beta[j] != 0) && (wi[j] > 0 || (wi[j] == 0 && wr[j] > 0))) {
+            double complex *q = out->vectors + c * dim;
+            for (size_t i = 0; i < dim; i++)
+                q[i] = pair ? vr[i + j * n2] + I * vr[i + (j + 1) * n2] : vr[i + j * n2];
+            sq_cea_normalise(q, dim);
+            double b = beta ? beta[j] : 1;
+            sq_cea_mode_fill(&out->modes[c], scale * wr[j] / b, scale * wi[j] / b,
+                             opt->stability_tol);
+            c++;
+        }
+        if (pair)
+            j++; /* LAPACK stores a pair as consecutive columns (re, im) */
+    }
+    out->count = c;
+    return SQ_OK;
+}
+
 sq_status sq_cea_reduced_solve(sq_ctx *ctx, const double *Kr, const double *Cr,
                                const double *Fr, const double *Gr, size_t N, double mu,
                                const sq_cea_options *opt, sq_cea_step *out)
@@ -86,36 +122,11 @@ sq_status sq_cea_reduced_solve(sq_ctx *ctx, const double *Kr, const double *Cr,
                       mu, (int)info);
         goto done;
     }
-    /* Keep one eigenvalue of each conjugate pair (omega > 0) and every real eigenvalue
-     * s > 0 (a divergence instability); real s <= 0 (overdamped) carry no oscillation. */
-    size_t keep = 0;
-    for (size_t j = 0; j < n2; j++)
-        if (wi[j] > 0 || (wi[j] == 0 && wr[j] > 0))
-            keep++;
-    out->modes = sq_calloc(ctx, keep ? keep : 1, sizeof *out->modes);
-    out->vectors = sq_calloc(ctx, (keep ? keep : 1) * N, sizeof *out->vectors);
-    if (!out->modes || !out->vectors) {
-        st = SQ_ERR_NOMEM;
-        goto done;
-    }
-    out->dim = N;
-    size_t c = 0;
-    for (size_t j = 0; j < n2; j++) {
-        int pair = wi[j] != 0;
-        if (wi[j] > 0 || (wi[j] == 0 && wr[j] > 0)) {
-            double complex *q = out->vectors + c * N;
-            for (size_t i = 0; i < N; i++)
-                q[i] = pair ? vr[i + j * n2] + I * vr[i + (j + 1) * n2] : vr[i + j * n2];
-            sq_cea_normalise(q, N);
-            sq_cea_mode_fill(&out->modes[c], w0 * wr[j], w0 * wi[j], opt->stability_tol);
-            participation(&out->modes[c], q, N);
-            c++;
-        }
-        if (pair)
-            j++; /* dgeev stores a pair as consecutive columns (re, im) */
-    }
-    out->count = c;
-    st = sq_cea_step_finish(ctx, out, opt);
+    st = sq_cea_collect(ctx, n2, wr, wi, NULL, vr, N, w0, opt, out);
+    for (size_t c = 0; st == SQ_OK && c < out->count; c++)
+        participation(&out->modes[c], out->vectors + c * N, N);
+    if (st == SQ_OK)
+        st = sq_cea_step_finish(ctx, out, opt);
 done:
     free(A);
     free(wr);

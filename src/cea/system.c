@@ -12,11 +12,15 @@ sq_status sq_cea_system_create(sq_ctx *ctx, sq_cea_system **out)
 {
     *out = NULL;
     sq_cea_system *sys = sq_calloc(ctx, 1, sizeof *sys);
-    if (!sys)
+    cholmod_common *cc = sys ? sq_calloc(ctx, 1, sizeof *cc) : NULL;
+    if (!cc) {
+        free(sys);
         return SQ_ERR_NOMEM;
-    cholmod_start(&sys->cc);
-    sys->cc.print = 0; /* the library never prints; errors come back through cc.status */
-    sys->cc.error_handler = NULL;
+    }
+    sys->cc = cc;
+    cholmod_start(sys->cc);
+    sys->cc->print = 0; /* the library never prints; errors come back through cc.status */
+    sys->cc->error_handler = NULL;
     *out = sys;
     return SQ_OK;
 }
@@ -27,8 +31,9 @@ void sq_cea_system_free(sq_cea_system *sys)
         return;
     cholmod_sparse **mats[] = {&sys->M, &sys->K, &sys->C, &sys->F, &sys->G};
     for (size_t i = 0; i < sizeof mats / sizeof mats[0]; i++)
-        cholmod_free_sparse(mats[i], &sys->cc);
-    cholmod_finish(&sys->cc);
+        cholmod_free_sparse(mats[i], sys->cc);
+    cholmod_finish(sys->cc);
+    free(sys->cc);
     free(sys->coords);
     free(sys->cells);
     free(sys->dof_of);
@@ -89,7 +94,7 @@ sq_status sq_cea_read_matrices(sq_ctx *ctx, const sq_cea_matrix_files *files,
     };
     for (size_t i = 0; i < sizeof list / sizeof list[0] && st == SQ_OK; i++)
         if (list[i].path)
-            st = read_one(ctx, list[i].path, list[i].what, list[i].A, &sys->cc);
+            st = read_one(ctx, list[i].path, list[i].what, list[i].A, sys->cc);
     if (st == SQ_OK && (!sys->M || !sys->K))
         st = sq_error(ctx, SQ_ERR_INPUT, "cea: the mass and stiffness matrices are required");
     if (st == SQ_OK) {
@@ -128,7 +133,7 @@ static double asymmetry(cholmod_sparse *A, cholmod_common *cc)
 
 sq_status sq_cea_system_check(sq_ctx *ctx, sq_cea_system *sys)
 {
-    cholmod_common *cc = &sys->cc;
+    cholmod_common *cc = sys->cc;
     struct {
         const char *what;
         cholmod_sparse *A;
@@ -173,7 +178,7 @@ sq_status sq_cea_system_check(sq_ctx *ctx, sq_cea_system *sys)
     if (!Mu)
         return sq_error(ctx, SQ_ERR_NOMEM, "cea: out of memory checking the mass matrix");
     int final_ll = cc->final_ll, supernodal = cc->supernodal;
-    cc->supernodal = CHOLMOD_SIMPLICIAL;
+    cc->supernodal = CHOLMOD_SUPERNODAL; /* LL' always: LDL' accepts indefinite M */
     cholmod_factor *L = cholmod_analyze(Mu, cc);
     int ok = L && cholmod_factorize(Mu, L, cc) && cc->status == CHOLMOD_OK &&
              L->minor == sys->n;

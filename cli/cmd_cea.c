@@ -1,0 +1,214 @@
+/* cmd_cea.c: "squeal cea": complex eigenvalue analysis of the braking system against the
+ * friction coefficient (stability of steady sliding; a positive real part = squeal candidate). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "squeal/sq_cea.h"
+
+/* --mu START:STOP:COUNT */
+static int parse_mu(sq_cli *cli, sq_cea_options *opt)
+{
+    const char *v = sq_cli_opt(cli, "mu");
+    if (!v)
+        return 0;
+    double a, b;
+    long n;
+    char tail;
+    if (sscanf(v, "%lf:%lf:%ld%c", &a, &b, &n, &tail) != 3)
+        return sq_cli_usage_error(cli, "--mu %s: expected START:STOP:COUNT, e.g. 0:0.6:61", v);
+    if (!(isfinite(a) && isfinite(b) && a >= 0 && b >= a))
+        return sq_cli_usage_error(cli, "--mu %s: need 0 <= START <= STOP", v);
+    if (n < 2)
+        return sq_cli_usage_error(cli, "--mu %s: COUNT must be >= 2 (got %ld)", v, n);
+    opt->mu_start = a;
+    opt->mu_stop = b;
+    opt->mu_count = (size_t)n;
+    return 0;
+}
+
+static int parse_options(sq_cli *cli, sq_cea_options *opt)
+{
+    int code = parse_mu(cli, opt);
+    if (code)
+        return code;
+    const char *m = sq_cli_opt(cli, "method");
+    if (m) {
+        if (strcmp(m, "reduced") == 0)
+            opt->method = SQ_CEA_REDUCED;
+        else if (strcmp(m, "full") == 0)
+            opt->method = SQ_CEA_FULL;
+        else
+            return sq_cli_usage_error(cli, "--method %s: accepted: reduced | full", m);
+    }
+    long modes = (long)opt->modes;
+    if (sq_cli_opt_long(cli, "modes", 1, 100000, &modes) < 0)
+        return 2;
+    opt->modes = (size_t)modes;
+    return 0;
+}
+
+static void print_table(const sq_cea_result *r)
+{
+    printf("Complex eigenvalue analysis: %zu DOF, %s", r->n,
+           r->method == SQ_CEA_REDUCED ? "reduced (real-mode basis)" : "full space");
+    if (r->method == SQ_CEA_REDUCED && r->nbasis)
+        printf(", %zu real modes %.1f - %.1f Hz", r->nbasis, r->basis_hz[0],
+               r->basis_hz[r->nbasis - 1]);
+    printf("\n\n%10s %8s %10s %16s %16s\n", "mu", "modes", "unstable", "index_per_s",
+           "max_real_per_s");
+    for (size_t k = 0; k < r->nsteps; k++) {
+        const sq_cea_step *s = &r->steps[k];
+        size_t u = 0;
+        double mx = -INFINITY;
+        for (size_t j = 0; j < s->count; j++) {
+            u += s->modes[j].unstable != 0;
+            mx = fmax(mx, s->modes[j].sigma);
+        }
+        printf("%10.5g %8zu %10zu %16.6g %16.6g\n", s->mu, s->count, u, s->instability_index,
+               mx);
+    }
+    printf("\n");
+    int any = 0;
+    for (size_t t = 0; t < r->ntracks; t++)
+        if (!isnan(r->tracks[t].critical_mu)) {
+            if (!any)
+                printf("%8s %14s %14s\n", "track", "critical_mu", "frequency_hz");
+            any = 1;
+            printf("%8zu %14.8g %14.6g%s\n", t, r->tracks[t].critical_mu,
+                   r->tracks[t].critical_hz,
+                   r->tracks[t].unstable_at_start ? "  (unstable at the start)" : "");
+        }
+    if (isnan(r->critical_mu))
+        printf("No unstable mode in the friction range: critical_mu = none\n");
+    else
+        printf("\ncritical_mu = %.8g (track %zu, %.2f Hz)\n", r->critical_mu, r->critical_track,
+               r->critical_hz);
+    printf("time: real modes %.3f s, sweep %.3f s\n", r->time_basis_s, r->time_sweep_s);
+}
+
+static cJSON *to_json(const sq_cea_result *r)
+{
+    cJSON *doc = cJSON_CreateObject();
+    cJSON_AddStringToObject(doc, "method", r->method == SQ_CEA_REDUCED ? "reduced" : "full");
+    cJSON_AddNumberToObject(doc, "dofs", (double)r->n);
+    cJSON_AddNumberToObject(doc, "basis_modes", (double)r->nbasis);
+    sq_cli_json_number(doc, "critical_mu", r->critical_mu);
+    sq_cli_json_number(doc, "critical_frequency_hz", r->critical_hz);
+    cJSON *tracks = cJSON_AddArrayToObject(doc, "critical");
+    for (size_t t = 0; t < r->ntracks; t++)
+        if (!isnan(r->tracks[t].critical_mu)) {
+            cJSON *o = cJSON_CreateObject();
+            cJSON_AddNumberToObject(o, "track", (double)t);
+            sq_cli_json_number(o, "critical_mu", r->tracks[t].critical_mu);
+            sq_cli_json_number(o, "frequency_hz", r->tracks[t].critical_hz);
+            cJSON_AddBoolToObject(o, "unstable_at_start", r->tracks[t].unstable_at_start);
+            cJSON_AddItemToArray(tracks, o);
+        }
+    cJSON *timing = cJSON_AddObjectToObject(doc, "time_s");
+    cJSON_AddNumberToObject(timing, "real_modes", r->time_basis_s);
+    cJSON_AddNumberToObject(timing, "sweep", r->time_sweep_s);
+    cJSON *steps = cJSON_AddArrayToObject(doc, "steps");
+    for (size_t k = 0; k < r->nsteps; k++) {
+        const sq_cea_step *s = &r->steps[k];
+        cJSON *so = cJSON_CreateObject();
+        cJSON_AddNumberToObject(so, "mu", s->mu);
+        cJSON_AddNumberToObject(so, "instability_index", s->instability_index);
+        cJSON *modes = cJSON_AddArrayToObject(so, "modes");
+        for (size_t j = 0; j < s->count; j++) {
+            const sq_cea_mode *m = &s->modes[j];
+            cJSON *mo = cJSON_CreateObject();
+            cJSON_AddNumberToObject(mo, "track", (double)m->track);
+            sq_cli_json_number(mo, "frequency_hz", m->frequency_hz);
+            sq_cli_json_number(mo, "real", m->sigma);
+            sq_cli_json_number(mo, "damping_ratio", m->damping_ratio);
+            sq_cli_json_number(mo, "effective_damping", m->effective_damping);
+            cJSON_AddBoolToObject(mo, "unstable", m->unstable);
+            if (r->method == SQ_CEA_REDUCED) {
+                cJSON *part = cJSON_AddArrayToObject(mo, "participation");
+                for (int t = 0; t < SQ_CEA_TOP; t++)
+                    if (m->top_share[t] > 0) {
+                        cJSON *p = cJSON_CreateObject();
+                        cJSON_AddNumberToObject(p, "basis_mode", (double)m->top[t] + 1);
+                        cJSON_AddNumberToObject(p, "share", m->top_share[t]);
+                        cJSON_AddItemToArray(part, p);
+                    }
+            }
+            cJSON_AddItemToArray(modes, mo);
+        }
+        cJSON_AddItemToArray(steps, so);
+    }
+    return doc;
+}
+
+static int run(sq_cli *cli)
+{
+    int code = sq_cli_load_config(cli, cli->args[0]);
+    if (code)
+        return code;
+    sq_cea_system *sys = NULL;
+    double nominal = 0.5;
+    sq_status st = sq_cea_config_system(cli->ctx, cli->cfg, &sys, &nominal);
+    sq_cea_options opt;
+    sq_cea_config_options(cli->cfg, &opt, nominal);
+    code = sq_cli_finish_config(cli);
+    if (!code && st != SQ_OK)
+        code = sq_cli_fail(cli, st);
+    if (!code)
+        code = parse_options(cli, &opt);
+    const char *vtk = sq_cli_opt(cli, "vtk");
+    if (!code && vtk && sys->nnodes == 0)
+        code = sq_cli_usage_error(cli, "--vtk needs a model with geometry (the disc-pad "
+                                       "model); a [matrices] model has none");
+    if (code) {
+        sq_cea_system_free(sys);
+        return code;
+    }
+    sq_cea_result r;
+    st = sq_cea_run(cli->ctx, sys, &opt, &r);
+    if (st == SQ_OK && cli->out_dir) {
+        char *dir = sq_cli_out_path(cli, "");
+        st = dir ? sq_cea_write_tables(cli->ctx, dir, &r) : SQ_ERR_IO;
+        if (st == SQ_OK)
+            st = sq_cea_write_plots(cli->ctx, dir, &r, cli->svg);
+        free(dir);
+    }
+    if (st == SQ_OK && vtk)
+        st = sq_cea_write_vtk(cli->ctx, vtk, sys, &r, 8);
+    if (st != SQ_OK)
+        code = sq_cli_fail(cli, st);
+    else if (cli->json)
+        code = sq_cli_print_json(cli, to_json(&r));
+    else if (sq_cli_human(cli))
+        print_table(&r);
+    sq_cea_result_free(&r);
+    sq_cea_system_free(sys);
+    return code;
+}
+
+static const sq_cli_option options[] = {
+    {"mu", 1, 0, "friction sweep START:STOP:COUNT (dimensionless; COUNT >= 2)"},
+    {"method", 1, 0, "reduced (real-mode basis, default) | full (full-space Arnoldi)"},
+    {"modes", 1, 0, "real modes in the basis (reduced) or complex modes sought (full)"},
+    {"vtk", 1, 0, "write the unstable complex mode shapes at 8 phases to this .vtu file"},
+    {NULL, 0, 0, NULL},
+};
+
+const sq_cli_command sq_cmd_cea = {
+    "cea",
+    "complex eigenvalue analysis: stability of the disc-pad system against friction",
+    "CONFIG [--mu START:STOP:COUNT] [--method reduced|full] [--modes N] [--out DIR] [--json] "
+    "[--vtk FILE]",
+    "Solves M x'' + (C + mu G) x' + (K + mu F) x = 0 over a friction sweep, for matrices\n"
+    "from [matrices] (Matrix Market) or the disc-pad model ([disc], [mesh], [pad inner],\n"
+    "[pad outer], [contact], [support]).  Reports every complex mode s = sigma + i omega\n"
+    "(frequency Hz, real part 1/s, damping ratio -sigma/|s|), tracks modes by MAC and the\n"
+    "critical friction (bisection to 1e-6).  --out writes cea_modes.csv, cea_steps.csv,\n"
+    "cea_critical.csv, cea_basis.csv, cea_frequency.png and cea_real.png.",
+    options,
+    1,
+    1,
+    run,
+};

@@ -1,0 +1,205 @@
+/* cmd_sweep.c: "squeal sweep": stability (and simulated behaviour) of a lumped friction
+ * model over one or two parameters, as CSV and a PNG map. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "squeal/sq_dyn.h"
+#include "squeal/sq_io.h"
+#include "squeal/sq_plot.h"
+
+int sq_cli_dyn_load(sq_cli *cli, sq_dyn_model **model);
+
+static sq_status write_csv(sq_cli *cli, const sq_dyn_sweep_spec *spec, const sq_dyn_sweep_result *r)
+{
+    const char *names[9];
+    size_t nc = 0;
+    names[nc++] = spec->axis[0].path;
+    if (r->naxis == 2)
+        names[nc++] = spec->axis[1].path;
+    names[nc++] = "max_real_1_s";
+    names[nc++] = "frequency_hz";
+    names[nc++] = "stable";
+    if (r->simulated) {
+        names[nc++] = "classification";
+        names[nc++] = "amplitude_m";
+        names[nc++] = "period_s";
+    }
+    double *data = calloc(r->npoint * nc + 1, sizeof *data);
+    char *path = sq_cli_out_path(cli, "sweep.csv");
+    sq_status s = SQ_ERR_NOMEM;
+    if (data && path) {
+        for (size_t p = 0; p < r->npoint; p++) {
+            double *row = data + p * nc;
+            size_t k = 0;
+            row[k++] = r->value0[p / r->n1];
+            if (r->naxis == 2)
+                row[k++] = r->value1[p % r->n1];
+            row[k++] = r->max_real[p];
+            row[k++] = r->frequency_hz[p];
+            row[k++] = r->stable[p];
+            if (r->simulated) {
+                row[k++] = r->classification[p];
+                row[k++] = r->amplitude[p];
+                row[k++] = r->period_s[p];
+            }
+        }
+        sq_table t = {r->npoint, nc, names, data};
+        s = sq_csv_write(cli->ctx, path, &t,
+                         "parameter sweep; stable: 1 yes, 0 no, -1 no equilibrium; "
+                         "classification: 0 steady_sliding, 1 limit_cycle, 2 divergent, "
+                         "3 unsettled, -1 failed");
+    }
+    free(data);
+    free(path);
+    return s;
+}
+
+static sq_status plot(sq_cli *cli, const sq_dyn_sweep_spec *spec, const sq_dyn_sweep_result *r)
+{
+    char name[64], title[256];
+    snprintf(name, sizeof name, "sweep.%s", cli->svg ? "svg" : "png");
+    char *path = sq_cli_out_path(cli, name);
+    if (!path)
+        return SQ_ERR_IO;
+    sq_status s;
+    if (r->naxis == 2) {
+        snprintf(title, sizeof title, "Largest real part of the eigenvalues (1/s)");
+        sq_plot_axes ax = {title, spec->axis[0].path, spec->axis[1].path, 0, 0, 800, 650};
+        s = sq_plot_map(cli->ctx, path, &ax, r->value0, r->n0, r->value1, r->n1, r->max_real,
+                        "max real part (1/s)");
+    } else {
+        sq_plot_series ser[2] = {
+            {r->value0, r->max_real, r->n0, "max real part (1/s)", SQ_PLOT_LINE_POINTS, 1, 0},
+            {r->value0, r->amplitude, r->n0, "limit-cycle amplitude (m)", SQ_PLOT_LINE_POINTS,
+             3, 0}};
+        snprintf(title, sizeof title, "Stability over %s", spec->axis[0].path);
+        sq_plot_axes ax = {title, spec->axis[0].path, "max real part (1/s) / amplitude (m)", 0, 0,
+                           800, 600};
+        s = sq_plot_xy(cli->ctx, path, &ax, ser, r->simulated ? 2 : 1);
+    }
+    free(path);
+    return s;
+}
+
+static int report(sq_cli *cli, const sq_dyn_sweep_spec *spec, const sq_dyn_sweep_result *r)
+{
+    size_t unstable = 0;
+    for (size_t p = 0; p < r->npoint; p++)
+        unstable += r->stable[p] == 0;
+    if (cli->json) {
+        cJSON *doc = cJSON_CreateObject();
+        cJSON *axes = cJSON_AddArrayToObject(doc, "axes");
+        for (size_t a = 0; a < r->naxis; a++)
+            cJSON_AddItemToArray(axes, cJSON_CreateString(spec->axis[a].path));
+        cJSON_AddNumberToObject(doc, "points", (double)r->npoint);
+        cJSON_AddNumberToObject(doc, "unstable", (double)unstable);
+        cJSON_AddNumberToObject(doc, "failed", (double)r->nfailed);
+        cJSON *pts = cJSON_AddArrayToObject(doc, "results");
+        for (size_t p = 0; p < r->npoint; p++) {
+            cJSON *o = cJSON_CreateObject();
+            sq_cli_json_number(o, spec->axis[0].path, r->value0[p / r->n1]);
+            if (r->naxis == 2)
+                sq_cli_json_number(o, spec->axis[1].path, r->value1[p % r->n1]);
+            sq_cli_json_number(o, "max_real", r->max_real[p]);
+            sq_cli_json_number(o, "frequency_hz", r->frequency_hz[p]);
+            if (r->stable[p] >= 0)
+                cJSON_AddBoolToObject(o, "stable", r->stable[p]);
+            else
+                cJSON_AddNullToObject(o, "stable");
+            if (r->simulated) {
+                if (r->classification[p] >= 0)
+                    cJSON_AddStringToObject(o, "classification",
+                                            sq_dyn_class_name((sq_dyn_class)r->classification[p]));
+                else
+                    cJSON_AddNullToObject(o, "classification");
+                sq_cli_json_number(o, "amplitude", r->amplitude[p]);
+                sq_cli_json_number(o, "period_s", r->period_s[p]);
+            }
+            cJSON_AddItemToArray(pts, o);
+        }
+        return sq_cli_print_json(cli, doc);
+    }
+    if (!sq_cli_human(cli))
+        return 0;
+    printf("Sweep of %zu points: %zu unstable, %zu without verdict\n", r->npoint, unstable,
+           r->nfailed);
+    if (r->naxis == 1 && r->npoint <= 200) {
+        printf("%24s %16s %14s %8s%s\n", spec->axis[0].path, "max_real_1_s", "frequency_hz",
+               "stable", r->simulated ? "  classification   amplitude_m" : "");
+        for (size_t p = 0; p < r->npoint; p++) {
+            printf("%24.8g %16.8g %14.6g %8s", r->value0[p], r->max_real[p], r->frequency_hz[p],
+                   r->stable[p] < 0 ? "-" : r->stable[p] ? "yes" : "no");
+            if (r->simulated)
+                printf("  %-16s %12.6g",
+                       r->classification[p] < 0
+                           ? "failed"
+                           : sq_dyn_class_name((sq_dyn_class)r->classification[p]),
+                       r->amplitude[p]);
+            printf("\n");
+        }
+    }
+    return 0;
+}
+
+static int run(sq_cli *cli)
+{
+    sq_dyn_sweep_spec spec = {0};
+    int code = 0;
+    const char *v;
+    for (int i = 0; (v = sq_cli_opt_nth(cli, "vary", i)); i++) {
+        if (i >= 2) {
+            code = sq_cli_usage_error(cli, "--vary: at most two parameters");
+            goto done;
+        }
+        sq_status s = sq_dyn_axis_parse(cli->ctx, v, &spec.axis[i]);
+        if (s != SQ_OK) {
+            code = sq_cli_fail(cli, s);
+            goto done;
+        }
+        spec.naxis = (size_t)i + 1;
+    }
+    if (spec.naxis == 0)
+        return sq_cli_usage_error(cli, "give --vary section.key=START:STOP:COUNT (once or twice)");
+    spec.simulate = sq_cli_opt(cli, "simulate") != NULL;
+    sq_dyn_model *m = NULL;
+    if ((code = sq_cli_dyn_load(cli, &m)))
+        goto done;
+    sq_dyn_sweep_result *r = NULL;
+    sq_status s = sq_dyn_sweep(cli->ctx, m, &spec, &r);
+    if (s == SQ_OK && cli->out_dir) {
+        s = write_csv(cli, &spec, r);
+        if (s == SQ_OK)
+            s = plot(cli, &spec, r);
+    }
+    code = s == SQ_OK ? report(cli, &spec, r) : sq_cli_fail(cli, s);
+    sq_dyn_sweep_free(r);
+    sq_dyn_model_free(m);
+done:
+    sq_dyn_axis_clear(&spec.axis[0]);
+    sq_dyn_axis_clear(&spec.axis[1]);
+    return code;
+}
+
+static const sq_cli_option options[] = {
+    {"vary", 1, 1, "section.key=START:STOP:COUNT, e.g. \"friction pad.beta=0:0.2:41\" (once or twice)"},
+    {"simulate", 0, 0, "also simulate every point: classification and limit-cycle amplitude (m)"},
+    {NULL, 0, 0, NULL},
+};
+
+const sq_cli_command sq_cmd_sweep = {
+    "sweep",
+    "stability map of a lumped friction model over one or two parameters",
+    "CONFIG --vary section.key=START:STOP:COUNT [--vary ...] [--simulate] [--out DIR]",
+    "At every grid point: the largest real part of the eigenvalues of steady sliding\n"
+    "(1/s), its frequency and the verdict; with --simulate also the classification\n"
+    "and the amplitude.  Points run in parallel (--threads N); results do not depend\n"
+    "on the thread count.  --out writes sweep.csv and sweep.png (a map for two\n"
+    "parameters).",
+    options,
+    1,
+    1,
+    run,
+};

@@ -1,0 +1,192 @@
+/* output.c: CEA tables (CSV) and the two plots engineers read: frequency and real part of
+ * every tracked complex mode against the friction coefficient, unstable points highlighted. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cea_impl.h"
+#include "squeal/sq_io.h"
+#include "squeal/sq_plot.h"
+
+static sq_status write_table(sq_ctx *ctx, const char *dir, const char *name,
+                             const char *const *header, size_t ncols, size_t nrows,
+                             const double *data, const char *comment)
+{
+    char *path = sq_path_join(dir, name);
+    if (!path)
+        return sq_error(ctx, SQ_ERR_NOMEM, "cea: out of memory");
+    sq_table t = {nrows, ncols, header, data};
+    sq_status st = sq_csv_write(ctx, path, &t, comment);
+    free(path);
+    return st;
+}
+
+static size_t total_modes(const sq_cea_result *r)
+{
+    size_t rows = 0;
+    for (size_t k = 0; k < r->nsteps; k++)
+        rows += r->steps[k].count;
+    return rows;
+}
+
+sq_status sq_cea_write_tables(sq_ctx *ctx, const char *dir, const sq_cea_result *r)
+{
+    static const char *const mode_header[] = {
+        "step", "mu", "track", "frequency_hz", "real_per_s", "damping_ratio",
+        "effective_damping", "unstable", "basis_mode_1", "share_1", "basis_mode_2", "share_2",
+        "basis_mode_3", "share_3"};
+    size_t ncols = r->method == SQ_CEA_REDUCED ? 14 : 8;
+    size_t rows = total_modes(r);
+    double *d = sq_calloc(ctx, (rows ? rows : 1) * 14, sizeof *d);
+    if (!d)
+        return SQ_ERR_NOMEM;
+    size_t row = 0;
+    for (size_t k = 0; k < r->nsteps; k++)
+        for (size_t j = 0; j < r->steps[k].count; j++, row++) {
+            const sq_cea_mode *m = &r->steps[k].modes[j];
+            double *x = d + row * ncols;
+            double v[14] = {(double)k, r->steps[k].mu, (double)m->track, m->frequency_hz,
+                            m->sigma, m->damping_ratio, m->effective_damping, m->unstable};
+            for (int t = 0; t < SQ_CEA_TOP; t++) {
+                v[8 + 2 * t] = m->top_share[t] > 0 ? (double)m->top[t] + 1 : NAN;
+                v[9 + 2 * t] = m->top_share[t];
+            }
+            memcpy(x, v, ncols * sizeof *x);
+        }
+    sq_status st = write_table(ctx, dir, "cea_modes.csv", mode_header, ncols, rows, d,
+                               "complex modes s = real + i 2 pi frequency per friction step; "
+                               "damping_ratio = -real/|s|, effective_damping = -2 real/omega; "
+                               "basis_mode_k: 1-based real mode, share_k its participation");
+    free(d);
+    if (st != SQ_OK)
+        return st;
+    /* per step */
+    static const char *const step_header[] = {"mu", "instability_index_per_s", "unstable_modes"};
+    d = sq_calloc(ctx, (r->nsteps ? r->nsteps : 1) * 3, sizeof *d);
+    if (!d)
+        return SQ_ERR_NOMEM;
+    for (size_t k = 0; k < r->nsteps; k++) {
+        size_t u = 0;
+        for (size_t j = 0; j < r->steps[k].count; j++)
+            u += r->steps[k].modes[j].unstable != 0;
+        d[3 * k] = r->steps[k].mu;
+        d[3 * k + 1] = r->steps[k].instability_index;
+        d[3 * k + 2] = (double)u;
+    }
+    st = write_table(ctx, dir, "cea_steps.csv", step_header, 3, r->nsteps, d,
+                     "instability index = sum of the positive real parts in the band");
+    free(d);
+    if (st != SQ_OK)
+        return st;
+    /* per track with an onset */
+    static const char *const crit_header[] = {"track", "critical_mu", "frequency_hz",
+                                              "unstable_at_start"};
+    d = sq_calloc(ctx, (r->ntracks ? r->ntracks : 1) * 4, sizeof *d);
+    if (!d)
+        return SQ_ERR_NOMEM;
+    size_t nc = 0;
+    for (size_t t = 0; t < r->ntracks; t++)
+        if (!isnan(r->tracks[t].critical_mu)) {
+            double v[4] = {(double)t, r->tracks[t].critical_mu, r->tracks[t].critical_hz,
+                           r->tracks[t].unstable_at_start};
+            memcpy(d + 4 * nc++, v, sizeof v);
+        }
+    st = write_table(ctx, dir, "cea_critical.csv", crit_header, 4, nc, d,
+                     "smallest friction coefficient at which each track becomes unstable");
+    free(d);
+    if (st != SQ_OK || r->method != SQ_CEA_REDUCED)
+        return st;
+    static const char *const basis_header[] = {"mode", "frequency_hz", "residual"};
+    d = sq_calloc(ctx, (r->nbasis ? r->nbasis : 1) * 3, sizeof *d);
+    if (!d)
+        return SQ_ERR_NOMEM;
+    for (size_t i = 0; i < r->nbasis; i++) {
+        d[3 * i] = (double)i + 1;
+        d[3 * i + 1] = r->basis_hz[i];
+        d[3 * i + 2] = r->basis_residual[i];
+    }
+    st = write_table(ctx, dir, "cea_basis.csv", basis_header, 3, r->nbasis, d,
+                     "real modes of the symmetric part of K with M (the reduction basis)");
+    free(d);
+    return st;
+}
+
+/* One curve per track and one red point series of every unstable point; which = 0 plots
+ * the frequency, 1 the real part. */
+static sq_status plot_one(sq_ctx *ctx, const char *path, const sq_cea_result *r, int which)
+{
+    size_t rows = total_modes(r), nt = r->ntracks;
+    double *x = sq_calloc(ctx, rows + 1, sizeof *x), *y = sq_calloc(ctx, rows + 1, sizeof *y);
+    double *ux = sq_calloc(ctx, rows + 1, sizeof *ux), *uy = sq_calloc(ctx, rows + 1, sizeof *uy);
+    size_t *start = sq_calloc(ctx, nt + 1, sizeof *start), *len = sq_calloc(ctx, nt + 1, sizeof *len);
+    sq_plot_series *series = sq_calloc(ctx, nt + 1, sizeof *series);
+    sq_status st = SQ_OK;
+    if (!x || !y || !ux || !uy || !start || !len || !series) {
+        st = SQ_ERR_NOMEM;
+        goto done;
+    }
+    /* counting sort of the points by track, in step order */
+    for (size_t k = 0; k < r->nsteps; k++)
+        for (size_t j = 0; j < r->steps[k].count; j++)
+            len[r->steps[k].modes[j].track]++;
+    for (size_t t = 1; t < nt; t++)
+        start[t] = start[t - 1] + len[t - 1];
+    memset(len, 0, (nt + 1) * sizeof *len);
+    size_t nu = 0;
+    for (size_t k = 0; k < r->nsteps; k++)
+        for (size_t j = 0; j < r->steps[k].count; j++) {
+            const sq_cea_mode *m = &r->steps[k].modes[j];
+            double v = which == 0 ? m->frequency_hz : m->sigma;
+            size_t at = start[m->track] + len[m->track]++;
+            x[at] = r->steps[k].mu;
+            y[at] = v;
+            if (m->unstable) {
+                ux[nu] = r->steps[k].mu;
+                uy[nu++] = v;
+            }
+        }
+    size_t ns = 0;
+    for (size_t t = 0; t < nt; t++)
+        if (len[t] > 0)
+            series[ns++] = (sq_plot_series){x + start[t], y + start[t], len[t], NULL,
+                                            SQ_PLOT_LINE, 2 + (int)(t % 8), 0};
+    if (nu > 0)
+        series[ns++] = (sq_plot_series){ux, uy, nu, "unstable (real part > 0)", SQ_PLOT_POINTS,
+                                        1, 0};
+    char title[160];
+    if (isnan(r->critical_mu))
+        snprintf(title, sizeof title, "Complex modes against friction: stable in the range");
+    else
+        snprintf(title, sizeof title, "Complex modes against friction: critical mu = %.6g at %.1f Hz",
+                 r->critical_mu, r->critical_hz);
+    sq_plot_axes axes = {title, "friction coefficient mu",
+                         which == 0 ? "frequency (Hz)" : "real part sigma (1/s)", 0, 0, 1000, 700};
+    st = sq_plot_xy(ctx, path, &axes, series, ns);
+done:
+    free(x);
+    free(y);
+    free(ux);
+    free(uy);
+    free(start);
+    free(len);
+    free(series);
+    return st;
+}
+
+sq_status sq_cea_write_plots(sq_ctx *ctx, const char *dir, const sq_cea_result *r, int svg)
+{
+    const char *names[2] = {"cea_frequency", "cea_real"};
+    sq_status st = SQ_OK;
+    for (int w = 0; w < 2 && st == SQ_OK; w++)
+        for (int f = 0; f < (svg ? 2 : 1) && st == SQ_OK; f++) {
+            char name[64];
+            snprintf(name, sizeof name, "%s.%s", names[w], f ? "svg" : "png");
+            char *path = sq_path_join(dir, name);
+            if (!path)
+                return sq_error(ctx, SQ_ERR_NOMEM, "cea: out of memory");
+            st = plot_one(ctx, path, r, w);
+            free(path);
+        }
+    return st;
+}

@@ -1,0 +1,153 @@
+/* simulate.c: the simulation entry point: compile the model, run the chosen integrator,
+ * analyse the long-time part; result storage shared by both integrators. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dyn_impl.h"
+
+const char *sq_dyn_class_name(sq_dyn_class c)
+{
+    static const char *const names[] = {"steady_sliding", "limit_cycle", "divergent", "unsettled"};
+    return (unsigned)c < 4 ? names[c] : "unknown";
+}
+
+const char *sq_dyn_mode_name(sq_dyn_contact_mode m)
+{
+    static const char *const names[] = {"slip", "stick", "separated"};
+    return (unsigned)m < 3 ? names[m] : "unknown";
+}
+
+sq_dyn_sim_options sq_dyn_sim_defaults(void) { return (sq_dyn_sim_options){1, 1, 1}; }
+
+void sq_dyn_result_free(sq_dyn_result *r)
+{
+    if (!r)
+        return;
+    free(r->t);
+    free(r->x);
+    free(r->v);
+    free(r->normal);
+    free(r->mode);
+    free(r->events);
+    free(r->amplitude);
+    free(r->offset);
+    free(r->freq);
+    free(r->spectrum);
+    free(r);
+}
+
+sq_status dyn_result_alloc(sq_ctx *ctx, sq_dyn_result *r, size_t ndof, size_t nc, size_t nt)
+{
+    r->ndof = ndof;
+    r->ncontact = nc;
+    r->nt = nt;
+    r->t = sq_calloc(ctx, nt, sizeof *r->t);
+    r->x = sq_calloc(ctx, nt * ndof, sizeof *r->x);
+    r->v = sq_calloc(ctx, nt * ndof, sizeof *r->v);
+    r->normal = sq_calloc(ctx, nt * nc + 1, sizeof *r->normal);
+    r->mode = sq_calloc(ctx, nt * nc + 1, 1);
+    r->amplitude = sq_calloc(ctx, ndof, sizeof *r->amplitude);
+    r->offset = sq_calloc(ctx, ndof, sizeof *r->offset);
+    if (!r->t || !r->x || !r->v || !r->normal || !r->mode || !r->amplitude || !r->offset)
+        return SQ_ERR_NOMEM;
+    r->period_s = r->dominant_frequency_hz = NAN;
+    return SQ_OK;
+}
+
+void dyn_record(const dyn_sys *S, sq_dyn_result *r, size_t k, double t, const double *y,
+                const unsigned char *mode)
+{
+    const size_t n = r->ndof, nc = r->ncontact;
+    r->t[k] = t;
+    memcpy(r->x + k * n, y, n * sizeof *y);
+    memcpy(r->v + k * n, y + n + 1, n * sizeof *y);
+    /* the normal loads of the state itself: S->N holds the last evaluation, which the
+     * integrators made at this state or at a stage near it, so recompute exactly */
+    for (size_t i = 0; i < nc; i++) {
+        const dyn_contact *c = &S->c[i];
+        double N = c->preload;
+        const double *x = y, *v = y + n + 1;
+        for (int q = 0; q < c->nterm; q++) {
+            int e = c->term[q];
+            double f;
+            if (e < S->ns) {
+                double d = x[S->sa[e]] - x[S->sb[e]];
+                f = d * (S->sk[e] + S->sk3[e] * d * d);
+            } else {
+                e -= S->ns;
+                f = S->dc[e] * (v[S->da[e]] - v[S->db[e]]);
+            }
+            N += c->tsign[q] * f;
+        }
+        r->normal[k * nc + i] = N;
+        r->mode[k * nc + i] = mode[i];
+    }
+}
+
+sq_status dyn_add_event(sq_ctx *ctx, sq_dyn_result *r, double t, int contact, int from, int to,
+                        double x_slider)
+{
+    if ((r->nevent & (r->nevent - 1)) == 0) { /* grow at powers of two */
+        size_t cap = r->nevent ? 2 * r->nevent : 16;
+        sq_dyn_event *e = realloc(r->events, cap * sizeof *e);
+        if (!e)
+            return sq_error(ctx, SQ_ERR_NOMEM, "out of memory recording events");
+        r->events = e;
+    }
+    r->events[r->nevent++] = (sq_dyn_event){t, contact, (sq_dyn_contact_mode)from,
+                                            (sq_dyn_contact_mode)to, x_slider};
+    return SQ_OK;
+}
+
+sq_status sq_dyn_simulate(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_sim_options *opt,
+                          sq_dyn_result **out)
+{
+    *out = NULL;
+    sq_dyn_sim_options o = opt ? *opt : sq_dyn_sim_defaults();
+    if (!isfinite(m->duration))
+        return sq_error(ctx, SQ_ERR_INPUT,
+                        "%s: no [simulate] section: give [simulate] duration (s) to simulate",
+                        "model");
+    sq_status st = sq_dyn_check(ctx, m);
+    if (st != SQ_OK)
+        return st;
+    sq_dyn_result *r = sq_calloc(ctx, 1, sizeof *r);
+    if (!r)
+        return SQ_ERR_NOMEM;
+    dyn_sys S;
+    if ((st = dyn_sys_build(ctx, m, &S)) != SQ_OK) {
+        free(r);
+        return st;
+    }
+    size_t nt = (size_t)floor(m->duration / m->time_step + 1e-9) + 1;
+    if ((st = dyn_result_alloc(ctx, r, m->ndof, m->nfriction, nt)) != SQ_OK)
+        goto fail;
+    char names[256];
+    r->unsupported = sq_dyn_unsupported(m, names, sizeof names) > 0;
+    if (r->unsupported)
+        sq_log(ctx, SQ_LOG_WARNING,
+               "dof(s) %s have no spring to ground and carry a net force: they drift for ever "
+               "(the thesis's eqs. 4.6 and 4.8); give them ground springs for a steady state",
+               names);
+    st = m->method == SQ_DYN_RK4 ? dyn_run_rk4(ctx, &S, m, r) : dyn_run_cvode(ctx, &S, m, r);
+    if (st != SQ_OK)
+        goto fail;
+    if (o.analyse && (st = dyn_analyse(ctx, m, r, o.spectrum)) != SQ_OK)
+        goto fail;
+    if (!o.keep_history) {
+        free(r->x);
+        free(r->v);
+        free(r->normal);
+        free(r->mode);
+        r->x = r->v = r->normal = NULL;
+        r->mode = NULL;
+    }
+    dyn_sys_free(&S);
+    *out = r;
+    return SQ_OK;
+fail:
+    dyn_sys_free(&S);
+    sq_dyn_result_free(r);
+    return st;
+}

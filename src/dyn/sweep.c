@@ -1,0 +1,238 @@
+/* sweep.c: parameter maps: the linear verdict (and optionally the simulated behaviour) at
+ * every point of a one- or two-parameter grid, in parallel with OpenMP.  Each thread owns
+ * a copy of the model and a context; points are independent, so results do not depend on
+ * the thread count or the schedule. */
+#include <math.h>
+#include <omp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dyn_impl.h"
+
+sq_status sq_dyn_axis_parse(sq_ctx *ctx, const char *text, sq_dyn_axis *axis)
+{
+    memset(axis, 0, sizeof *axis);
+    const char *eq = strrchr(text, '=');
+    double a = NAN, b = NAN;
+    long count = 0;
+    char tail = 0;
+    if (!eq || eq == text || sscanf(eq + 1, "%lf:%lf:%ld%c", &a, &b, &count, &tail) != 3 ||
+        !isfinite(a) || !isfinite(b) || count < 1 || count > 1000000)
+        return sq_error(ctx, SQ_ERR_USAGE,
+                        "--vary '%s': expected section.key=START:STOP:COUNT with finite START, "
+                        "STOP and COUNT in [1, 1000000]", text);
+    axis->path = malloc((size_t)(eq - text) + 1);
+    if (!axis->path)
+        return sq_error(ctx, SQ_ERR_NOMEM, "out of memory");
+    memcpy(axis->path, text, (size_t)(eq - text));
+    axis->path[eq - text] = '\0';
+    axis->start = a;
+    axis->stop = b;
+    axis->count = (size_t)count;
+    return SQ_OK;
+}
+
+void sq_dyn_axis_clear(sq_dyn_axis *axis)
+{
+    if (!axis)
+        return;
+    free(axis->path);
+    memset(axis, 0, sizeof *axis);
+}
+
+void sq_dyn_sweep_free(sq_dyn_sweep_result *r)
+{
+    if (!r)
+        return;
+    free(r->value0);
+    free(r->value1);
+    free(r->max_real);
+    free(r->frequency_hz);
+    free(r->stable);
+    free(r->classification);
+    free(r->amplitude);
+    free(r->period_s);
+    free(r);
+}
+
+static double axis_value(const sq_dyn_axis *ax, size_t i)
+{
+    return ax->count == 1 ? ax->start
+                          : ax->start + (ax->stop - ax->start) * (double)i / (double)(ax->count - 1);
+}
+
+/* One grid point on the thread's own model copy. */
+static void eval_point(sq_ctx *tctx, sq_dyn_model *mc, const sq_dyn_sweep_spec *spec,
+                       sq_dyn_sweep_result *r, size_t p, size_t *failed)
+{
+    sq_dyn_stability_result *s = NULL;
+    r->max_real[p] = r->frequency_hz[p] = NAN;
+    r->stable[p] = -1;
+    if (sq_dyn_stability(tctx, mc, &s) == SQ_OK) {
+        r->max_real[p] = s->max_real;
+        r->stable[p] = s->stable;
+        double best = -INFINITY;
+        for (size_t k = 0; k < s->neig; k++)
+            if (s->eig[k].real > best) {
+                best = s->eig[k].real;
+                r->frequency_hz[p] = s->eig[k].frequency_hz;
+            }
+    } else {
+        (*failed)++;
+    }
+    sq_dyn_stability_free(s);
+    if (!spec->simulate)
+        return;
+    sq_dyn_sim_options o = sq_dyn_sim_defaults();
+    o.keep_history = 0;
+    o.spectrum = 0;
+    sq_dyn_result *res = NULL;
+    r->classification[p] = -1;
+    r->amplitude[p] = r->period_s[p] = NAN;
+    if (sq_dyn_simulate(tctx, mc, &o, &res) != SQ_OK) {
+        (*failed)++;
+        return;
+    }
+    r->classification[p] = (int)res->classification;
+    r->period_s[p] = res->period_s;
+    double amp = 0;
+    for (size_t j = 0; j < res->ndof; j++)
+        if (mc->classify[j])
+            amp = fmax(amp, res->amplitude[j]);
+    r->amplitude[p] = amp;
+    sq_dyn_result_free(res);
+}
+
+static sq_status alloc_result(sq_ctx *ctx, const sq_dyn_sweep_spec *spec, sq_dyn_sweep_result *r)
+{
+    r->naxis = spec->naxis;
+    r->n0 = spec->axis[0].count;
+    r->n1 = spec->naxis == 2 ? spec->axis[1].count : 1;
+    r->npoint = r->n0 * r->n1;
+    r->simulated = spec->simulate;
+    size_t np = r->npoint;
+    r->value0 = sq_calloc(ctx, r->n0, sizeof(double));
+    r->value1 = sq_calloc(ctx, r->n1, sizeof(double));
+    r->max_real = sq_calloc(ctx, np, sizeof(double));
+    r->frequency_hz = sq_calloc(ctx, np, sizeof(double));
+    r->stable = sq_calloc(ctx, np, sizeof(int));
+    r->classification = sq_calloc(ctx, np, sizeof(int));
+    r->amplitude = sq_calloc(ctx, np, sizeof(double));
+    r->period_s = sq_calloc(ctx, np, sizeof(double));
+    if (!r->value0 || !r->value1 || !r->max_real || !r->frequency_hz || !r->stable ||
+        !r->classification || !r->amplitude || !r->period_s)
+        return SQ_ERR_NOMEM;
+    for (size_t i = 0; i < r->n0; i++)
+        r->value0[i] = axis_value(&spec->axis[0], i);
+    for (size_t i = 0; i < r->n1; i++)
+        r->value1[i] = spec->naxis == 2 ? axis_value(&spec->axis[1], i) : NAN;
+    return SQ_OK;
+}
+
+/* Resolve the varied fields of model copy mc. */
+static sq_status resolve(sq_ctx *ctx, sq_dyn_model *mc, const sq_dyn_sweep_spec *spec,
+                         double **f)
+{
+    f[1] = NULL;
+    for (size_t a = 0; a < spec->naxis; a++) {
+        sq_status st = sq_dyn_param(ctx, mc, spec->axis[a].path, &f[a]);
+        if (st != SQ_OK)
+            return st;
+    }
+    return SQ_OK;
+}
+
+/* Every point must be a valid model before anything runs (bad input: nothing written). */
+static sq_status check_points(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_sweep_spec *spec,
+                              const sq_dyn_sweep_result *r)
+{
+    sq_dyn_model *mc = sq_dyn_model_copy(ctx, m);
+    if (!mc)
+        return SQ_ERR_NOMEM;
+    double *f[2];
+    sq_status st = resolve(ctx, mc, spec, f);
+    for (size_t i = 0; st == SQ_OK && i < r->n0; i++)
+        for (size_t j = 0; st == SQ_OK && j < r->n1; j++) {
+            *f[0] = r->value0[i];
+            if (f[1])
+                *f[1] = r->value1[j];
+            st = sq_dyn_check(ctx, mc);
+            if (st != SQ_OK) {
+                char detail[512];
+                snprintf(detail, sizeof detail, "%s", sq_ctx_last_error(ctx));
+                sq_error(ctx, st, "--vary %s = %g%s: %s", spec->axis[0].path, r->value0[i],
+                         f[1] ? " (with the second parameter)" : "", detail);
+            }
+        }
+    sq_dyn_model_free(mc);
+    return st;
+}
+
+sq_status sq_dyn_sweep(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_sweep_spec *spec,
+                       sq_dyn_sweep_result **out)
+{
+    *out = NULL;
+    if (spec->naxis < 1 || spec->naxis > 2)
+        return sq_error(ctx, SQ_ERR_USAGE, "a sweep varies one or two parameters (got %zu)",
+                        spec->naxis);
+    if (spec->simulate && !isfinite(m->duration))
+        return sq_error(ctx, SQ_ERR_INPUT, "--simulate needs a [simulate] section with duration");
+    sq_dyn_sweep_result *r = sq_calloc(ctx, 1, sizeof *r);
+    if (!r)
+        return SQ_ERR_NOMEM;
+    sq_status st = alloc_result(ctx, spec, r);
+    if (st == SQ_OK)
+        st = check_points(ctx, m, spec, r);
+    if (st != SQ_OK) {
+        sq_dyn_sweep_free(r);
+        return st;
+    }
+    const size_t np = r->npoint;
+    size_t done = 0, failed = 0;
+    int cancel = 0, nomem = 0;
+    int threads = sq_ctx_threads(ctx);
+    if (threads <= 0)
+        threads = omp_get_max_threads();
+#pragma omp parallel num_threads(threads) reduction(+ : failed)
+    {
+        sq_ctx *tctx = sq_ctx_create();
+        sq_dyn_model *mc = tctx ? sq_dyn_model_copy(tctx, m) : NULL;
+        double *f[2] = {NULL, NULL};
+        if (!mc || resolve(tctx, mc, spec, f) != SQ_OK) {
+#pragma omp atomic write
+            nomem = 1;
+        }
+#pragma omp for schedule(dynamic, 1)
+        for (size_t p = 0; p < np; p++) {
+            int stop;
+#pragma omp atomic read
+            stop = cancel;
+            if (stop || !f[0])
+                continue;
+            *f[0] = r->value0[p / r->n1];
+            if (f[1])
+                *f[1] = r->value1[p % r->n1];
+            eval_point(tctx, mc, spec, r, p, &failed);
+            size_t now;
+#pragma omp atomic capture
+            now = ++done;
+            if (omp_get_thread_num() == 0 &&
+                sq_progress(ctx, (double)now / (double)np, "sweep") != SQ_OK) {
+#pragma omp atomic write
+                cancel = 1;
+            }
+        }
+        sq_dyn_model_free(mc);
+        sq_ctx_free(tctx);
+    }
+    if (nomem || cancel) {
+        sq_dyn_sweep_free(r);
+        return nomem ? sq_error(ctx, SQ_ERR_NOMEM, "out of memory in the sweep")
+                     : sq_error(ctx, SQ_ERR_INTERNAL, "the sweep was cancelled");
+    }
+    sq_progress(ctx, 1.0, "sweep");
+    r->nfailed = failed;
+    *out = r;
+    return SQ_OK;
+}

@@ -1,0 +1,328 @@
+/* sys.c: the compiled right-hand side of a lumped friction model: element forces from flat
+ * index arrays, friction laws, and the stuck (constrained) equations.  Newton's second law;
+ * the stick force is the Lagrange multiplier of v_r = 0 (Pfeiffer & Glocker, Multibody
+ * Dynamics with Unilateral Contacts, 1996, ch. 5). */
+#include <lapacke.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dyn_impl.h"
+
+void dyn_sys_free(dyn_sys *S)
+{
+    if (!S)
+        return;
+    free(S->mem);
+    memset(S, 0, sizeof *S);
+}
+
+/* Carve aligned pieces out of one block (one malloc per system, none per step). */
+typedef struct {
+    char *base;
+    size_t off;
+} carver;
+
+static void *carve(carver *cv, size_t bytes)
+{
+    size_t at = (cv->off + 15) & ~(size_t)15;
+    cv->off = at + bytes;
+    return cv->base ? cv->base + at : NULL;
+}
+
+static size_t layout(const sq_dyn_model *m, dyn_sys *S, char *base)
+{
+    carver cv = {base, 0};
+    size_t n = m->ndof, ns = m->nspring, nd = m->ndamper, nc = m->nfriction, nf = m->nforce;
+    S->sa = carve(&cv, ns * sizeof(int));
+    S->sb = carve(&cv, ns * sizeof(int));
+    S->sk = carve(&cv, ns * sizeof(double));
+    S->sk3 = carve(&cv, ns * sizeof(double));
+    S->da = carve(&cv, nd * sizeof(int));
+    S->db = carve(&cv, nd * sizeof(int));
+    S->dc = carve(&cv, nd * sizeof(double));
+    S->fd = carve(&cv, nf * sizeof(int));
+    S->fv = carve(&cv, nf * sizeof(double));
+    S->tfd = carve(&cv, nf * sizeof(int));
+    S->tf = carve(&cv, nf * sizeof(*S->tf));
+    S->invm = carve(&cv, (n + 1) * sizeof(double));
+    S->c = carve(&cv, nc * sizeof(dyn_contact));
+    S->F = carve(&cv, (n + 1) * sizeof(double));
+    S->ef = carve(&cv, (ns + nd + 1) * sizeof(double));
+    S->N = carve(&cv, (nc + 1) * sizeof(double));
+    S->lambda = carve(&cv, (nc + 1) * sizeof(double));
+    S->stuck = carve(&cv, (nc + 1) * sizeof(int));
+    S->G = carve(&cv, (nc * nc + 1) * sizeof(double));
+    S->r = carve(&cv, (nc + 1) * sizeof(double));
+    S->ipiv = carve(&cv, (nc + 1) * sizeof(int));
+    for (size_t i = 0; i < nc; i++) {
+        dyn_contact *c = base ? &S->c[i] : NULL;
+        int *term = carve(&cv, m->frictions[i].nnormal * sizeof(int));
+        double *tsign = carve(&cv, m->frictions[i].nnormal * sizeof(double));
+        if (c) {
+            c->term = term;
+            c->tsign = tsign;
+        }
+    }
+    return cv.off + 16;
+}
+
+sq_status dyn_sys_build(sq_ctx *ctx, const sq_dyn_model *m, dyn_sys *S)
+{
+    memset(S, 0, sizeof *S);
+    size_t bytes = layout(m, S, NULL);
+    S->mem = sq_calloc(ctx, 1, bytes);
+    if (!S->mem)
+        return SQ_ERR_NOMEM;
+    char *base = (char *)(((uintptr_t)S->mem + 15) & ~(uintptr_t)15);
+    layout(m, S, base);
+    int n = (int)m->ndof;
+    S->n = n;
+    S->ns = (int)m->nspring;
+    S->nd = (int)m->ndamper;
+    S->nc = (int)m->nfriction;
+#define SLOT(i) ((i) == SQ_DYN_GROUND ? n : (i))
+    for (int i = 0; i < S->ns; i++) {
+        S->sa[i] = SLOT(m->springs[i].a);
+        S->sb[i] = SLOT(m->springs[i].b);
+        S->sk[i] = m->springs[i].stiffness;
+        S->sk3[i] = m->springs[i].cubic;
+    }
+    for (int i = 0; i < S->nd; i++) {
+        S->da[i] = SLOT(m->dampers[i].a);
+        S->db[i] = SLOT(m->dampers[i].b);
+        S->dc[i] = m->dampers[i].damping;
+    }
+    for (size_t i = 0; i < m->nforce; i++) {
+        const sq_dyn_force *f = &m->forces[i];
+        if (f->ntable) {
+            S->tfd[S->ntf] = f->dof;
+            S->tf[S->ntf++] = f;
+        } else {
+            S->fd[S->nf] = f->dof;
+            S->fv[S->nf++] = f->value;
+        }
+    }
+    for (int i = 0; i < n; i++)
+        S->invm[i] = 1.0 / m->dofs[i].mass;
+    S->invm[n] = 0;
+    for (int i = 0; i < S->nc; i++) {
+        const sq_dyn_friction *f = &m->frictions[i];
+        dyn_contact *c = &S->c[i];
+        c->s = f->slider;
+        c->c = SLOT(f->counter);
+        c->speed = f->speed;
+        c->preload = f->preload;
+        c->nterm = (int)f->nnormal;
+        for (int k = 0; k < c->nterm; k++) {
+            c->term[k] = f->normal[k].index + (f->normal[k].is_damper ? S->ns : 0);
+            c->tsign[k] = f->normal[k].sign;
+        }
+        c->law = f->law;
+        c->mu_s = f->mu_s;
+        c->mu_k = f->mu_k;
+        c->beta = f->beta;
+        c->v_s = f->v_s;
+        c->ntab = f->ntable;
+        c->tv = f->table_v;
+        c->tmu = f->table_mu;
+    }
+#undef SLOT
+    return SQ_OK;
+}
+
+/* Piecewise linear interpolation, held constant beyond the ends (GSL's interpolators refuse
+ * to extrapolate, and a friction table or force history must be held past its last row). */
+static double interp(const double *x, const double *y, size_t n, double t)
+{
+    if (t <= x[0])
+        return y[0];
+    if (t >= x[n - 1])
+        return y[n - 1];
+    size_t lo = 0, hi = n - 1;
+    while (hi - lo > 1) {
+        size_t mid = (lo + hi) / 2;
+        if (x[mid] <= t)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    double w = (t - x[lo]) / (x[hi] - x[lo]);
+    return y[lo] + w * (y[hi] - y[lo]);
+}
+
+double dyn_mu(const dyn_contact *c, double u)
+{
+    switch (c->law) {
+    case SQ_DYN_LAW_COULOMB:
+        return c->mu_k;
+    case SQ_DYN_LAW_LINEAR_SLOPE:
+        return c->mu_s - c->beta * u;
+    case SQ_DYN_LAW_STRIBECK:
+        return c->mu_k + (c->mu_s - c->mu_k) * exp(-u / c->v_s);
+    case SQ_DYN_LAW_TABLE:
+        return interp(c->tv, c->tmu, c->ntab, u);
+    }
+    return 0;
+}
+
+int dyn_accel(dyn_sys *S, double t, const double *y, const unsigned char *mode,
+              const signed char *dir, double *a)
+{
+    const int n = S->n, ns = S->ns, nd = S->nd;
+    const double *x = y, *v = y + n + 1;
+    double *F = S->F, *ef = S->ef;
+    for (int i = 0; i <= n; i++)
+        F[i] = 0;
+    for (int i = 0; i < S->nf; i++)
+        F[S->fd[i]] += S->fv[i];
+    for (int i = 0; i < S->ntf; i++)
+        F[S->tfd[i]] += interp(S->tf[i]->t, S->tf[i]->f, S->tf[i]->ntable, t);
+    for (int i = 0; i < ns; i++) {
+        const int ia = S->sa[i], ib = S->sb[i];
+        const double d = x[ia] - x[ib];
+        const double f = d * (S->sk[i] + S->sk3[i] * d * d);
+        ef[i] = f;
+        F[ia] -= f;
+        F[ib] += f;
+    }
+    for (int i = 0; i < nd; i++) {
+        const int ia = S->da[i], ib = S->db[i];
+        const double f = S->dc[i] * (v[ia] - v[ib]);
+        ef[ns + i] = f;
+        F[ia] -= f;
+        F[ib] += f;
+    }
+    int nstuck = 0;
+    for (int i = 0; i < S->nc; i++) {
+        const dyn_contact *c = &S->c[i];
+        double N = c->preload;
+        for (int k = 0; k < c->nterm; k++)
+            N += c->tsign[k] * ef[c->term[k]];
+        S->N[i] = N;
+        S->lambda[i] = 0;
+        if (mode[i] == SQ_DYN_SLIP) {
+            const double vr = c->speed + v[c->c] - v[c->s];
+            const double ff = dyn_mu(c, fabs(vr)) * (N > 0 ? N : 0) * dir[i];
+            F[c->s] += ff;
+            F[c->c] -= ff;
+        } else if (mode[i] == SQ_DYN_STICK) {
+            S->stuck[nstuck++] = i;
+        }
+    }
+    for (int i = 0; i < n; i++)
+        a[i] = F[i] * S->invm[i];
+    a[n] = 0;
+    if (nstuck == 0)
+        return 0;
+    const double *im = S->invm;
+    if (nstuck == 1) {
+        /* one constraint: lambda (1/m_s + 1/m_c) = a_c - a_s */
+        const int i = S->stuck[0];
+        const dyn_contact *c = &S->c[i];
+        const double lam = (a[c->c] - a[c->s]) / (im[c->s] + im[c->c]);
+        S->lambda[i] = lam;
+        a[c->s] += lam * im[c->s];
+        a[c->c] -= lam * im[c->c];
+        a[n] = 0;
+        return 0;
+    }
+    /* several: G lambda = r with G_ij = sum_d B_di B_dj / m_d, B = +1 slider, -1 counter */
+    for (int p = 0; p < nstuck; p++) {
+        const dyn_contact *cp = &S->c[S->stuck[p]];
+        S->r[p] = a[cp->c] - a[cp->s];
+        for (int q = 0; q < nstuck; q++) {
+            const dyn_contact *cq = &S->c[S->stuck[q]];
+            double g = 0;
+            g += (cp->s == cq->s ? im[cp->s] : 0) - (cp->s == cq->c ? im[cp->s] : 0);
+            g += (cp->c == cq->c ? im[cp->c] : 0) - (cp->c == cq->s ? im[cp->c] : 0);
+            S->G[p * nstuck + q] = g;
+        }
+    }
+    if (LAPACKE_dgesv(LAPACK_ROW_MAJOR, nstuck, 1, S->G, nstuck, S->ipiv, S->r, 1) != 0)
+        return -1;
+    for (int p = 0; p < nstuck; p++) {
+        const dyn_contact *c = &S->c[S->stuck[p]];
+        S->lambda[S->stuck[p]] = S->r[p];
+        a[c->s] += S->r[p] * im[c->s];
+        a[c->c] -= S->r[p] * im[c->c];
+    }
+    a[n] = 0;
+    return 0;
+}
+
+void dyn_project_stick(const dyn_sys *S, int i, double *y)
+{
+    const dyn_contact *c = &S->c[i];
+    double *v = y + S->n + 1;
+    const double vr = c->speed + v[c->c] - v[c->s];
+    const double p = vr / (S->invm[c->s] + S->invm[c->c]);
+    v[c->s] += p * S->invm[c->s];
+    v[c->c] -= p * S->invm[c->c];
+    v[S->n] = 0;
+}
+
+int dyn_stick_force(dyn_sys *S, double t, const double *y, unsigned char *mode,
+                    const signed char *dir, int i, double *lambda, double *normal, double *a)
+{
+    unsigned char keep = mode[i];
+    mode[i] = SQ_DYN_STICK;
+    int rc = dyn_accel(S, t, y, mode, dir, a);
+    mode[i] = keep;
+    *lambda = S->lambda[i];
+    *normal = S->N[i];
+    return rc;
+}
+
+sq_dyn_contact_mode dyn_transition(dyn_sys *S, double t, double *y, unsigned char *mode,
+                                   signed char *dir, int i, double *a)
+{
+    double lam = 0, N = 0;
+    const dyn_contact *c = &S->c[i];
+    double vr = dyn_vr(S, i, y);
+    dyn_stick_force(S, t, y, mode, dir, i, &lam, &N, a);
+    if (!(N > 0))
+        return SQ_DYN_SEPARATED;
+    switch ((sq_dyn_contact_mode)mode[i]) {
+    case SQ_DYN_STICK:
+        /* break away: the needed force reached mu_s N; slip the way it pulls */
+        if (fabs(lam) >= c->mu_s * N) {
+            dir[i] = lam >= 0 ? 1 : -1;
+            dyn_project_stick(S, i, y);
+            return SQ_DYN_SLIP;
+        }
+        return SQ_DYN_STICK;
+    case SQ_DYN_SLIP:
+        /* v_r reached zero: stick when the needed force is within mu_s N, else reverse */
+        if (fabs(lam) <= c->mu_s * N) {
+            dyn_project_stick(S, i, y);
+            return SQ_DYN_STICK;
+        }
+        dir[i] = lam >= 0 ? 1 : -1;
+        dyn_project_stick(S, i, y);
+        return SQ_DYN_SLIP;
+    case SQ_DYN_SEPARATED:
+    default:
+        /* back in contact: slip in the direction of v_r, or stick when it is zero */
+        if (vr != 0) {
+            dir[i] = vr > 0 ? 1 : -1;
+            return SQ_DYN_SLIP;
+        }
+        if (fabs(lam) <= c->mu_s * N)
+            return SQ_DYN_STICK;
+        dir[i] = lam >= 0 ? 1 : -1;
+        return SQ_DYN_SLIP;
+    }
+}
+
+void dyn_initial_modes(dyn_sys *S, double t, double *y, unsigned char *mode, signed char *dir,
+                       double *a)
+{
+    for (int i = 0; i < S->nc; i++) {
+        mode[i] = SQ_DYN_SEPARATED;
+        dir[i] = 1;
+    }
+    for (int i = 0; i < S->nc; i++)
+        mode[i] = (unsigned char)dyn_transition(S, t, y, mode, dir, i, a);
+}
