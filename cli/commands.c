@@ -3,11 +3,17 @@
 
 extern const sq_cli_command sq_cmd_modes;
 extern const sq_cli_command sq_cmd_fit;
+extern const sq_cli_command sq_cmd_simulate;
+extern const sq_cli_command sq_cmd_stability;
+extern const sq_cli_command sq_cmd_sweep;
 extern const sq_cli_command sq_cmd_cea;
 
 const sq_cli_command *const sq_cli_commands[] = {
     &sq_cmd_modes,
     &sq_cmd_fit,
+    &sq_cmd_simulate,
+    &sq_cmd_stability,
+    &sq_cmd_sweep,
     &sq_cmd_cea,
     NULL,
 };
