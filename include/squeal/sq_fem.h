@@ -6,7 +6,6 @@
 #define SQ_FEM_H
 
 #include <stddef.h>
-#include <cholmod.h>
 
 #include "sq_config.h"
 #include "sq_core.h"
@@ -15,6 +14,11 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+/* CHOLMOD's matrix types (cholmod.h), declared so that users of this header that never touch
+ * the assembled matrices need not see SuiteSparse (C11 allows the repeated typedef). */
+typedef struct cholmod_sparse_struct cholmod_sparse;
+typedef struct cholmod_common_struct cholmod_common;
 
 /* [mesh]: a structured mesh of the friction ring (the hat and flange take the same size). */
 typedef struct {

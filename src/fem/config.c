@@ -1,0 +1,40 @@
+/* config.c: sq_fem_load: [disc] and [material] (plate module), [mesh] and [hat], with the
+ * hat's geometry checked so that the swept section cannot intersect itself. */
+#include <math.h>
+
+#include "fem_impl.h"
+
+static void report_cfg(void *user, const char *section, const char *key, const char *msg)
+{
+    sq_config_problem(user, section, key, "%s", msg);
+}
+
+void sq_fem_load(sq_config *cfg, sq_fem_model *model)
+{
+    sq_disc_load(cfg, &model->disc);
+    sq_fem_mesh_options *o = &model->mesh;
+    sq_fem_mesh_defaults(o);
+    sq_config_accept_section(cfg, "mesh");
+    sq_config_int(cfg, "mesh", "radial_elements", &o->radial_elements, 0, 8, 1, 10000);
+    sq_config_int(cfg, "mesh", "circumferential_elements", &o->circumferential_elements, 0, 64, 3,
+                  100000);
+    sq_config_int(cfg, "mesh", "thickness_elements", &o->thickness_elements, 0, 2, 1, 1000);
+    sq_config_int(cfg, "mesh", "order", &o->order, 0, 2, 1, 2);
+    sq_hat *h = &model->hat;
+    h->enabled = sq_config_has_section(cfg, "hat");
+    h->clamp = SQ_HAT_CLAMP_BOLT_CIRCLE;
+    if (h->enabled) {
+        sq_config_real(cfg, "hat", "wall_thickness", &h->wall_thickness, SQ_POSITIVE("m"));
+        sq_config_real(cfg, "hat", "height", &h->height, SQ_POSITIVE("m"));
+        sq_config_real(cfg, "hat", "flange_thickness", &h->flange_thickness, SQ_POSITIVE("m"));
+        sq_config_real(cfg, "hat", "bore_radius", &h->bore_radius, SQ_POSITIVE("m"));
+        sq_config_real(cfg, "hat", "bolt_circle_radius", &h->bolt_circle_radius, SQ_POSITIVE("m"));
+        int clamp = SQ_HAT_CLAMP_BOLT_CIRCLE;
+        sq_config_choice(cfg, "hat", "clamp", &clamp, 0, SQ_HAT_CLAMP_BOLT_CIRCLE,
+                         sq_hat_clamp_names);
+        h->clamp = (sq_hat_clamp)clamp;
+    }
+    /* Cross-key checks only on values that passed their own range checks. */
+    if (sq_config_problem_count(cfg) == 0)
+        sq_fem_model_problems(model, report_cfg, cfg);
+}
