@@ -58,4 +58,36 @@ void sq_cea_step_free(sq_cea_step *s);
 /* Wall-clock seconds (monotonic). */
 double sq_cea_now(void);
 
+
+/* ---- the disc-pad model --------------------------------------------------------------- */
+
+#include "squeal/sq_fem.h"
+
+/* One pad: a lining (friction material, against the disc) and a steel backplate, an
+ * annular sector snapped to the disc mesh's element lines. */
+typedef struct {
+    int enabled;
+    int side;                  /* +1: on the face z = h ([pad outer]); -1: z = 0 ([pad inner]) */
+    double angle_deg, arc_deg; /* centre and extent of the arc, degrees */
+    double inner_radius, outer_radius; /* m */
+    double lining_thickness, backplate_thickness; /* m */
+} sq_cea_pad;
+
+typedef struct {
+    sq_fem_model disc;         /* [disc], [material], [mesh] (and [hat]) */
+    sq_cea_pad pads[2];        /* inner (z = 0 side), outer (z = h side) */
+    sq_material lining, backplate;
+    double normal_stiffness;   /* contact penalty, N/m^3 (pressure per unit gap) */
+    double friction;           /* nominal mu */
+    double friction_slope;     /* d mu / d v, s/m */
+    int rotation;              /* +1 counter-clockwise about +z, -1 clockwise */
+    double pressure;           /* Pa: the steady contact pressure (friction_slope term) */
+    double piston_stiffness, abutment_stiffness, caliper_damping; /* N/m, N/m, N s/m */
+} sq_cea_discpad;
+
+/* Read the disc-pad sections; problems recorded in cfg. */
+void sq_cea_discpad_load(sq_config *cfg, sq_cea_discpad *model);
+/* Mesh disc and pads, assemble M, K (with contact and supports), C and F. */
+sq_status sq_cea_discpad_build(sq_ctx *ctx, const sq_cea_discpad *model, sq_cea_system **out);
+
 #endif

@@ -63,10 +63,20 @@ sq_status sq_cea_config_system(sq_ctx *ctx, sq_config *cfg, sq_cea_system **out,
     *out = NULL;
     *nominal_mu = 0.5;
     if (!sq_config_has_section(cfg, "matrices")) {
-        sq_config_problem(cfg, "matrices", NULL,
-                          "no model: give a [matrices] section (Matrix Market files mass, "
-                          "stiffness, friction_stiffness, ...)");
-        return SQ_ERR_INPUT;
+        if (sq_config_count(cfg, "pad") == 0) {
+            sq_config_problem(cfg, "matrices", NULL,
+                              "no model: give a [matrices] section (Matrix Market files mass, "
+                              "stiffness, friction_stiffness, ...) or a disc-pad model ([disc], "
+                              "[material], [mesh], [pad inner] / [pad outer], [material "
+                              "lining], [contact], [support])");
+            return SQ_ERR_INPUT;
+        }
+        sq_cea_discpad model;
+        sq_cea_discpad_load(cfg, &model);
+        *nominal_mu = model.friction;
+        if (sq_config_problem_count(cfg) > 0)
+            return SQ_ERR_INPUT;
+        return sq_cea_discpad_build(ctx, &model, out);
     }
     size_t before = sq_config_problem_count(cfg);
     char *paths[5] = {file_key(cfg, "mass", 1), file_key(cfg, "stiffness", 1),

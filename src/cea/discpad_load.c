@@ -1,0 +1,82 @@
+/* discpad_load.c: the disc-pad model's configuration: [pad inner], [pad outer],
+ * [material lining], [material backplate], [contact], [support] (docs/cea.md). */
+#include <math.h>
+#include <string.h>
+
+#include "cea_impl.h"
+
+static void load_pad(sq_config *cfg, const char *sec, const sq_disc *d, sq_cea_pad *p)
+{
+    p->enabled = 1;
+    sq_config_real(cfg, sec, "angle_deg", &p->angle_deg, SQ_ANY_OR(0, "deg"));
+    sq_config_real(cfg, sec, "arc_deg", &p->arc_deg, (sq_real_spec){0, 40, 0, 180, 1, 0, "deg"});
+    int hb = sq_config_real(cfg, sec, "inner_radius", &p->inner_radius,
+                            SQ_POSITIVE_OR(d->inner_radius, "m"));
+    int ha = sq_config_real(cfg, sec, "outer_radius", &p->outer_radius,
+                            SQ_POSITIVE_OR(d->outer_radius, "m"));
+    sq_config_real(cfg, sec, "lining_thickness", &p->lining_thickness,
+                   SQ_POSITIVE_OR(0.01, "m"));
+    sq_config_real(cfg, sec, "backplate_thickness", &p->backplate_thickness,
+                   SQ_POSITIVE_OR(0.005, "m"));
+    if (hb >= 0 && ha >= 0 && d->outer_radius > d->inner_radius) {
+        double tol = 1e-9 * d->outer_radius;
+        if (p->inner_radius < d->inner_radius - tol || p->inner_radius >= d->outer_radius)
+            sq_config_problem(cfg, sec, "inner_radius",
+                              "the pad does not overlap the disc: inner_radius = %g m; "
+                              "accepted: [%g, %g) m (the disc's radii)", p->inner_radius,
+                              d->inner_radius, d->outer_radius);
+        else if (p->outer_radius > d->outer_radius + tol || p->outer_radius <= p->inner_radius)
+            sq_config_problem(cfg, sec, "outer_radius",
+                              "the pad does not overlap the disc: outer_radius = %g m; "
+                              "accepted: (%g, %g] m (pad inner radius, disc outer radius)",
+                              p->outer_radius, p->inner_radius, d->outer_radius);
+    }
+}
+
+void sq_cea_discpad_load(sq_config *cfg, sq_cea_discpad *m)
+{
+    memset(m, 0, sizeof *m);
+    sq_fem_load(cfg, &m->disc);
+    const sq_disc *d = &m->disc.disc;
+    size_t np = sq_config_count(cfg, "pad");
+    for (size_t i = 0; i < np; i++) {
+        const char *sec = sq_config_section(cfg, "pad", i);
+        const char *label = sq_config_section_label(sec);
+        int side = strcmp(label, "inner") == 0 ? 0 : strcmp(label, "outer") == 0 ? 1 : -1;
+        if (side < 0) {
+            sq_config_problem(cfg, sec, NULL, "[%s]: a pad is [pad inner] (the z = 0 face) or "
+                              "[pad outer] (the z = thickness face)", sec);
+            continue;
+        }
+        m->pads[side].side = side ? 1 : -1;
+        load_pad(cfg, sec, d, &m->pads[side]);
+    }
+    sq_material_load(cfg, "material lining", &m->lining);
+    if (sq_config_has_section(cfg, "material backplate")) {
+        sq_material_load(cfg, "material backplate", &m->backplate);
+    } else { /* steel */
+        m->backplate = (sq_material){210e9, 0.3, 7850};
+    }
+    const char *c = "contact";
+    sq_config_accept_section(cfg, c);
+    double t_l = m->pads[1].enabled ? m->pads[1].lining_thickness
+                                    : m->pads[0].enabled ? m->pads[0].lining_thickness : 0.01;
+    double kn_default = m->lining.youngs_modulus > 0 ? m->lining.youngs_modulus / t_l : 1e12;
+    sq_config_real(cfg, c, "normal_stiffness", &m->normal_stiffness,
+                   SQ_POSITIVE_OR(kn_default, "N/m^3"));
+    sq_config_real(cfg, c, "friction", &m->friction, (sq_real_spec){0, 0.4, 0, 10, 0, 0, ""});
+    sq_config_real(cfg, c, "friction_slope", &m->friction_slope, SQ_ANY_OR(0, "s/m"));
+    static const char *const rot[] = {"ccw", "cw", NULL};
+    int r = 0;
+    sq_config_choice(cfg, c, "rotation", &r, 0, 0, rot);
+    m->rotation = r == 0 ? 1 : -1;
+    sq_config_real(cfg, c, "pressure", &m->pressure, SQ_NONNEGATIVE_OR(1e6, "Pa"));
+    const char *s = "support";
+    sq_config_accept_section(cfg, s);
+    sq_config_real(cfg, s, "piston_stiffness", &m->piston_stiffness,
+                   SQ_NONNEGATIVE_OR(1e8, "N/m"));
+    sq_config_real(cfg, s, "abutment_stiffness", &m->abutment_stiffness,
+                   SQ_NONNEGATIVE_OR(1e7, "N/m"));
+    sq_config_real(cfg, s, "caliper_damping", &m->caliper_damping,
+                   SQ_NONNEGATIVE_OR(0, "N s/m"));
+}
