@@ -157,8 +157,6 @@ sq_status sq_fd_problem_load(sq_ctx *ctx, sq_config *cfg, const sq_fd_model *m,
         else
             position(cfg, m, sec, &p->radius, &p->angle, &p->i, &p->j, &p->unknown);
     }
-    if (st == SQ_OK && nl == 0)
-        sq_config_problem(cfg, "transient", NULL, "respond needs at least one [load NAME] section");
     if (st != SQ_OK)
         sq_fd_problem_free(out);
     return st;

@@ -18,7 +18,8 @@ double sq_fd_symbol(const sq_fd_model *model, int n);
 void sq_fd_block(const sq_fd_model *model, double s, double *block);
 
 /* One ring of y = A x: yr[j] = (A x)_(i0 + iu, j), j < nt. */
-void sq_fd_apply_row(const sq_fd_model *m, const double *x, size_t iu, double *yr);
+void sq_fd_apply_row(const sq_fd_model *m, const double *restrict x, size_t iu,
+                     double *restrict yr);
 
 /* Sparse LU of alpha I + beta A (UMFPACK), for the static and the Newmark solves. */
 typedef struct sq_fd_lu sq_fd_lu;

@@ -126,7 +126,14 @@ void sq_fd_free(sq_fd_model *m)
     free(m);
 }
 
-void sq_fd_apply_row(const sq_fd_model *m, const double *x, size_t iu, double *yr)
+/* Periodic column of j in [-2, nt + 1]; nt >= 3, so one correction is enough. */
+static inline long wrap(long j, long nt)
+{
+    return j < 0 ? j + nt : (j >= nt ? j - nt : j);
+}
+
+void sq_fd_apply_row(const sq_fd_model *m, const double *restrict x, size_t iu,
+                     double *restrict yr)
 {
     long nu = (long)m->nu, nt = (long)m->nt;
     const double *w = m->weight + iu * 25;
@@ -136,26 +143,32 @@ void sq_fd_apply_row(const sq_fd_model *m, const double *x, size_t iu, double *y
         long ku = (long)iu + di;
         if (ku < 0 || ku >= nu)
             continue;
-        const double *c = w + (di + 2) * 5, *xr = x + ku * nt;
+        const double *restrict c = w + (di + 2) * 5, *restrict xr = x + ku * nt;
         if (c[0] == 0 && c[1] == 0 && c[2] == 0 && c[3] == 0 && c[4] == 0)
             continue;
         /* the periodic wrap only at the first and last two columns */
         for (long j = 0; j < 2 && j < nt; j++)
             for (int dj = -2; dj <= 2; dj++)
-                yr[j] += c[dj + 2] * xr[((j + dj) % nt + nt) % nt];
+                yr[j] += c[dj + 2] * xr[wrap(j + dj, nt)];
+        const double c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3], c4 = c[4];
+#pragma omp simd
         for (long j = 2; j < nt - 2; j++)
-            yr[j] += c[0] * xr[j - 2] + c[1] * xr[j - 1] + c[2] * xr[j] + c[3] * xr[j + 1] +
-                     c[4] * xr[j + 2];
+            yr[j] += c0 * xr[j - 2] + c1 * xr[j - 1] + c2 * xr[j] + c3 * xr[j + 1] + c4 * xr[j + 2];
         for (long j = nt - 2 > 2 ? nt - 2 : 2; j < nt; j++)
             for (int dj = -2; dj <= 2; dj++)
-                yr[j] += c[dj + 2] * xr[((j + dj) % nt + nt) % nt];
+                yr[j] += c[dj + 2] * xr[wrap(j + dj, nt)];
     }
 }
 
 void sq_fd_apply(const sq_fd_model *m, const double *x, double *y)
 {
     long nu = (long)m->nu;
-#pragma omp parallel for schedule(static) if (m->n > 32768)
+    if (m->n <= 32768) { /* small grids: a parallel region costs more than it saves */
+        for (long iu = 0; iu < nu; iu++)
+            sq_fd_apply_row(m, x, (size_t)iu, y + iu * (long)m->nt);
+        return;
+    }
+#pragma omp parallel for schedule(static)
     for (long iu = 0; iu < nu; iu++)
         sq_fd_apply_row(m, x, (size_t)iu, y + iu * (long)m->nt);
 }

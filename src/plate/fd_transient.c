@@ -139,25 +139,47 @@ static void record(recorder *rc, size_t step, double t, const double *w)
 }
 
 /* Explicit step, fused so that each ring of w is read once and w^(n+1) overwrites w^(n-1):
- * (1 + a) w+ = 2 w - (1 - a) w- + k (p - D A w), a = c dt / 2 rho h, k = dt^2 / rho h. */
+ * (1 + a) w+ = 2 w - (1 - a) w- + k (p - D A w), a = c dt / 2 rho h, k = dt^2 / rho h.
+ * Returns max |w+|, or a non-finite value when the step overflowed. */
+static inline void cd_ring(const sq_fd_model *m, const double *w, double *wold, double a,
+                           double kd, double inv, double *restrict aw, long iu, double *big,
+                           double *sum)
+{
+    long nt = (long)m->nt;
+    sq_fd_apply_row(m, w, (size_t)iu, aw);
+    const double *restrict wr = w + iu * nt;
+    double *restrict wo = wold + iu * nt;
+    double b = *big, s = *sum;
+#pragma omp simd reduction(max : b) reduction(+ : s)
+    for (long j = 0; j < nt; j++) {
+        double v = (2 * wr[j] - (1 - a) * wo[j] - kd * aw[j]) * inv;
+        double av = v < 0 ? -v : v;
+        wo[j] = v;
+        b = av > b ? av : b;
+        s += av; /* NaN and inf survive a sum, not a max of comparisons */
+    }
+    *big = b;
+    *sum = s;
+}
+
 static double cd_step(const sq_fd_model *m, const double *w, double *wold, double a, double k,
                       double *rowbuf)
 {
     long nu = (long)m->nu, nt = (long)m->nt;
-    double kd = k * m->rigidity, inv = 1 / (1 + a), big = 0;
-#pragma omp parallel for schedule(static) reduction(max : big) if (nu * nt > 32768)
-    for (long iu = 0; iu < nu; iu++) {
-        double *aw = rowbuf + (size_t)iu * (size_t)nt;
-        sq_fd_apply_row(m, w, (size_t)iu, aw);
-        const double *wr = w + iu * nt;
-        double *wo = wold + iu * nt;
-        for (long j = 0; j < nt; j++) {
-            double v = (2 * wr[j] - (1 - a) * wo[j] - kd * aw[j]) * inv;
-            wo[j] = v;
-            big = fmax(big, fabs(v));
-        }
+    double kd = k * m->rigidity, inv = 1 / (1 + a), big = 0, sum = 0;
+    if (m->n <= 32768) { /* small grids: a parallel region costs more than it saves */
+        for (long iu = 0; iu < nu; iu++)
+            cd_ring(m, w, wold, a, kd, inv, rowbuf, iu, &big, &sum);
+        return isfinite(sum) ? big : sum;
     }
-    return big;
+#pragma omp parallel for schedule(static) reduction(max : big) reduction(+ : sum)
+    for (long iu = 0; iu < nu; iu++) {
+        double b = 0, s = 0;
+        cd_ring(m, w, wold, a, kd, inv, rowbuf + iu * nt, iu, &b, &s);
+        big = b > big ? b : big;
+        sum += s;
+    }
+    return isfinite(sum) ? big : sum;
 }
 
 static sq_status run_cd(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_problem *p, double dt,
