@@ -3,6 +3,7 @@
 
 extern const sq_cli_command sq_cmd_modes;
 extern const sq_cli_command sq_cmd_fit;
+extern const sq_cli_command sq_cmd_respond;
 extern const sq_cli_command sq_cmd_simulate;
 extern const sq_cli_command sq_cmd_stability;
 extern const sq_cli_command sq_cmd_sweep;
@@ -11,6 +12,7 @@ extern const sq_cli_command sq_cmd_cea;
 const sq_cli_command *const sq_cli_commands[] = {
     &sq_cmd_modes,
     &sq_cmd_fit,
+    &sq_cmd_respond,
     &sq_cmd_simulate,
     &sq_cmd_stability,
     &sq_cmd_sweep,
