@@ -3,6 +3,9 @@
 
 extern const sq_cli_command sq_cmd_modes;
 extern const sq_cli_command sq_cmd_fit;
+extern const sq_cli_command sq_cmd_ema;
+extern const sq_cli_command sq_cmd_frf;
+extern const sq_cli_command sq_cmd_correlate;
 extern const sq_cli_command sq_cmd_respond;
 extern const sq_cli_command sq_cmd_simulate;
 extern const sq_cli_command sq_cmd_stability;
@@ -12,6 +15,9 @@ extern const sq_cli_command sq_cmd_cea;
 const sq_cli_command *const sq_cli_commands[] = {
     &sq_cmd_modes,
     &sq_cmd_fit,
+    &sq_cmd_ema,
+    &sq_cmd_frf,
+    &sq_cmd_correlate,
     &sq_cmd_respond,
     &sq_cmd_simulate,
     &sq_cmd_stability,

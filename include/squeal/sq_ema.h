@@ -253,6 +253,10 @@ sq_status sq_ema_lsfd(sq_ctx *ctx, const sq_ema_frf *frf, const sq_ema_pole *pol
 double complex sq_ema_synth(const sq_ema_frf *frf, const sq_ema_modal *modal, size_t ch,
                             double f);
 void sq_ema_modal_free(sq_ema_modal *modal);
+/* Mode shapes as UFF dataset 55 records (three translations per node: a channel's DOF
+ * direction +-1..3 fills that component, direction 0 fills Z). */
+sq_status sq_ema_modal_to_uff(sq_ctx *ctx, const sq_ema_frf *frf, const sq_ema_modal *modal,
+                              sq_uff_file *out);
 
 /* MPC (eigenvalue form of Pappa's definition) and mean phase deviation of a vector. */
 void sq_ema_mpc(const double complex *v, size_t n, double *mpc, double *mpd_deg);
@@ -270,7 +274,8 @@ typedef struct {
  * by the half-power bandwidth.  *out is malloc'ed. */
 sq_status sq_ema_peak_pick(sq_ctx *ctx, const sq_ema_frf *frf, double threshold,
                            sq_ema_sdof **out, size_t *n);
-/* Circle fit (Kennedy-Pancu) of the mobility of channel ch near f_hz. */
+/* Circle fit (Kennedy-Pancu) of the mobility of channel ch near f_hz; ch >= nch picks the
+ * channel with the largest response at f_hz. */
 sq_status sq_ema_circle_fit(sq_ctx *ctx, const sq_ema_frf *frf, size_t ch, double f_hz,
                             sq_ema_sdof *out);
 
@@ -329,8 +334,9 @@ void sq_ema_correlation_free(sq_ema_correlation *c);
 
 /* ---------------------------------------------------------------- plots */
 
-/* Magnitude, phase and coherence (when not NULL) of the FRFs, three stacked panels. */
-sq_status sq_ema_plot_frf(sq_ctx *ctx, const char *path, const sq_ema_frf *frf,
+/* Magnitude, phase and coherence (when not NULL) of the FRFs: PREFIX_magnitude.png,
+ * PREFIX_phase.png, PREFIX_coherence.png. */
+sq_status sq_ema_plot_frf(sq_ctx *ctx, const char *prefix, const sq_ema_frf *frf,
                           const double *coherence);
 /* Stabilisation diagram over the summed |FRF| (drawn on a log scale mapped to the order axis). */
 sq_status sq_ema_plot_stab(sq_ctx *ctx, const char *path, const sq_ema_frf *frf,

@@ -5,6 +5,7 @@
  * and Peeters et al., "The PolyMAX frequency-domain method", Shock Vib. 11 (2004). */
 #include <lapacke.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 

@@ -65,8 +65,17 @@ sq_status sq_ema_peak_pick(sq_ctx *ctx, const sq_ema_frf *frf, double threshold,
 sq_status sq_ema_circle_fit(sq_ctx *ctx, const sq_ema_frf *frf, size_t ch, double f_hz,
                             sq_ema_sdof *out)
 {
-    const double complex *h = frf->h + ch * frf->nf;
     size_t nf = frf->nf, kp = 0;
+    if (ch >= frf->nch) {
+        size_t k = 0;
+        while (k + 1 < nf && frf->freq[k] < f_hz)
+            k++;
+        ch = 0;
+        for (size_t c = 1; c < frf->nch; c++)
+            if (cabs(frf->h[c * nf + k]) > cabs(frf->h[ch * nf + k]))
+                ch = c;
+    }
+    const double complex *h = frf->h + ch * nf;
     /* Mobility Y = H (iw)^(1 - p); its peak nearest f_hz within 5 %. */
     double complex *y = sq_calloc(ctx, nf, sizeof *y);
     if (!y)

@@ -1,0 +1,231 @@
+/* cmd_correlate.c: "squeal correlate": pairs analysis modes (squeal modes, squeal ema JSON)
+ * with test modes (JSON or CSV) by MAC or nearest frequency, prints the percentage deviation
+ * table (the form of the thesis's Table 5.2), writes the MAC matrix and its heat map. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "squeal/sq_ema.h"
+#include "squeal/sq_io.h"
+
+#define MAXA 8
+
+static const char *doubt_text(int d)
+{
+    if (d & SQ_EMA_DOUBT_UNPAIRED)
+        return "unpaired";
+    if ((d & SQ_EMA_DOUBT_MAC) && (d & SQ_EMA_DOUBT_AMBIGUOUS))
+        return "MAC<0.8,ambiguous";
+    if (d & SQ_EMA_DOUBT_MAC)
+        return "MAC<0.8";
+    if (d & SQ_EMA_DOUBT_AMBIGUOUS)
+        return "ambiguous";
+    return "";
+}
+
+static int write_outputs(sq_cli *cli, const sq_ema_mode_set *an, const sq_ema_correlation *c,
+                         size_t na, const sq_ema_mode_set *test)
+{
+    sq_ctx *ctx = cli->ctx;
+    size_t nt = test->n, ncol = 2 + 3 * na;
+    double *d = calloc(nt * ncol + 1, sizeof *d);
+    char **hdr = calloc(ncol, sizeof *hdr);
+    sq_status st = (!d || !hdr) ? SQ_ERR_NOMEM : SQ_OK;
+    if (!st) {
+        hdr[0] = strdup("test_mode");
+        hdr[1] = strdup("test_frequency_hz");
+    }
+    for (size_t a = 0; !st && a < na; a++) {
+        static const char *const part[] = {"frequency_hz", "deviation_percent", "mac"};
+        for (int j = 0; j < 3; j++) {
+            size_t len = strlen(an[a].method) + 24;
+            hdr[2 + 3 * a + (size_t)j] = malloc(len);
+            if (hdr[2 + 3 * a + (size_t)j])
+                snprintf(hdr[2 + 3 * a + (size_t)j], len, "%s_%s", an[a].method, part[j]);
+        }
+    }
+    for (size_t j = 0; !st && j < ncol; j++)
+        if (!hdr[j])
+            st = SQ_ERR_NOMEM;
+    for (size_t t = 0; !st && t < nt; t++) {
+        double *row = d + t * ncol;
+        row[0] = (double)t + 1;
+        row[1] = test->modes[t].freq_hz;
+        for (size_t a = 0; a < na; a++) {
+            const sq_ema_pair *p = &c[a].pairs[t];
+            row[2 + 3 * a] = p->analysis < an[a].n ? an[a].modes[p->analysis].freq_hz : NAN;
+            row[3 + 3 * a] = p->deviation_pct;
+            row[4 + 3 * a] = p->mac;
+        }
+    }
+    char *path = st ? NULL : sq_cli_out_path(cli, "correlation.csv");
+    if (!st) {
+        sq_table tb = {nt, ncol, (const char *const *)hdr, d};
+        st = path ? sq_csv_write(ctx, path, &tb, "deviation_percent = 100 (f_analysis - f_test) / f_test")
+                  : SQ_ERR_IO;
+    }
+    free(path);
+    for (size_t a = 0; !st && a < na; a++) {
+        if (!c[a].mac)
+            continue;
+        char name[96];
+        size_t n = c[a].nanalysis * c[a].ntest;
+        double *m = calloc(n * 3 + 1, sizeof *m);
+        if (!m) {
+            st = SQ_ERR_NOMEM;
+            break;
+        }
+        for (size_t i = 0; i < c[a].nanalysis; i++)
+            for (size_t t = 0; t < c[a].ntest; t++) {
+                double *row = m + 3 * (i * c[a].ntest + t);
+                row[0] = (double)i + 1;
+                row[1] = (double)t + 1;
+                row[2] = c[a].mac[i * c[a].ntest + t];
+            }
+        static const char *const mh[] = {"analysis_mode", "test_mode", "mac"};
+        sq_table tm = {n, 3, mh, m};
+        snprintf(name, sizeof name, "mac_%s.csv", an[a].method);
+        path = sq_cli_out_path(cli, name);
+        st = path ? sq_csv_write(ctx, path, &tm, "modal assurance criterion") : SQ_ERR_IO;
+        free(path);
+        free(m);
+        snprintf(name, sizeof name, "mac_%s.png", an[a].method);
+        path = st ? NULL : sq_cli_out_path(cli, name);
+        if (!st)
+            st = path ? sq_ema_plot_mac(ctx, path, &c[a]) : SQ_ERR_IO;
+        free(path);
+    }
+    for (size_t j = 0; hdr && j < ncol; j++)
+        free(hdr[j]);
+    free(hdr);
+    free(d);
+    return sq_cli_fail(cli, st);
+}
+
+static int report(sq_cli *cli, const sq_ema_mode_set *an, const sq_ema_correlation *c, size_t na,
+                  const sq_ema_mode_set *test)
+{
+    size_t nt = test->n;
+    if (cli->json) {
+        cJSON *doc = cJSON_CreateObject();
+        cJSON *arr = cJSON_AddArrayToObject(doc, "analyses");
+        for (size_t a = 0; a < na; a++) {
+            cJSON *o = cJSON_CreateObject();
+            cJSON_AddStringToObject(o, "method", an[a].method);
+            cJSON_AddStringToObject(o, "pairing", c[a].pairing == SQ_EMA_PAIR_MAC ? "mac" : "frequency");
+            cJSON *pairs = cJSON_AddArrayToObject(o, "pairs");
+            double rms = 0;
+            size_t np = 0;
+            for (size_t t = 0; t < nt; t++) {
+                const sq_ema_pair *p = &c[a].pairs[t];
+                cJSON *q = cJSON_CreateObject();
+                cJSON_AddNumberToObject(q, "test_mode", (double)t + 1);
+                sq_cli_json_number(q, "test_frequency_hz", test->modes[t].freq_hz);
+                if (p->analysis < an[a].n) {
+                    const sq_ema_mode_ref *m = &an[a].modes[p->analysis];
+                    cJSON_AddNumberToObject(q, "analysis_mode", (double)p->analysis + 1);
+                    sq_cli_json_number(q, "analysis_frequency_hz", m->freq_hz);
+                    if (m->nd >= 0)
+                        cJSON_AddNumberToObject(q, "nodal_diameters", m->nd);
+                    if (m->nc >= 0)
+                        cJSON_AddNumberToObject(q, "nodal_circles", m->nc);
+                    rms += p->deviation_pct * p->deviation_pct;
+                    np++;
+                }
+                sq_cli_json_number(q, "deviation_percent", p->deviation_pct);
+                sq_cli_json_number(q, "mac", p->mac);
+                cJSON_AddStringToObject(q, "doubt", doubt_text(p->doubt));
+                cJSON_AddItemToArray(pairs, q);
+            }
+            sq_cli_json_number(o, "rms_deviation_percent", np ? sqrt(rms / (double)np) : NAN);
+            cJSON_AddItemToArray(arr, o);
+        }
+        return sq_cli_print_json(cli, doc);
+    }
+    if (!sq_cli_human(cli))
+        return 0;
+    printf("Natural frequencies (Hz) and deviation from the test, 100 (f - f_test) / f_test\n");
+    for (size_t a = 0; a < na; a++)
+        printf("  %s: paired by %s%s\n", an[a].method,
+               c[a].pairing == SQ_EMA_PAIR_MAC ? "MAC" : "nearest frequency",
+               c[a].pairing == SQ_EMA_PAIR_MAC ? "" : " (within nodal labels where both have them)");
+    printf("\n%4s %10s", "mode", "test_hz");
+    for (size_t a = 0; a < na; a++)
+        printf(" %10.10s %6s %6s %9s", an[a].method, "nd/nc", "dev_%", "mac");
+    printf("  doubt\n");
+    for (size_t t = 0; t < nt; t++) {
+        printf("%4zu %10.1f", t + 1, test->modes[t].freq_hz);
+        char doubts[128] = "";
+        for (size_t a = 0; a < na; a++) {
+            const sq_ema_pair *p = &c[a].pairs[t];
+            if (p->analysis >= an[a].n) {
+                printf(" %10s %6s %6s %9s", "-", "-", "-", "-");
+            } else {
+                const sq_ema_mode_ref *m = &an[a].modes[p->analysis];
+                char lab[16] = "-";
+                if (m->nd >= 0)
+                    snprintf(lab, sizeof lab, "%d/%d", m->nd, m->nc);
+                printf(" %10.1f %6s %+6.2f", m->freq_hz, lab, p->deviation_pct);
+                if (isnan(p->mac))
+                    printf(" %9s", "-");
+                else
+                    printf(" %9.3f", p->mac);
+            }
+            if (p->doubt) {
+                size_t l = strlen(doubts);
+                snprintf(doubts + l, sizeof doubts - l, "%s%s:%s", l ? " " : "", an[a].method,
+                         doubt_text(p->doubt));
+            }
+        }
+        printf("  %s\n", doubts);
+    }
+    printf("\ndoubt: MAC<0.8; ambiguous = a runner-up is nearly as good (MAC within 0.1, or\n"
+           "frequency deviation within twice the paired one and below 5 %%)\n");
+    return 0;
+}
+
+static int run(sq_cli *cli)
+{
+    size_t na = (size_t)cli->nargs - 1;
+    sq_ema_mode_set an[MAXA], test;
+    sq_ema_correlation c[MAXA];
+    memset(an, 0, sizeof an);
+    memset(c, 0, sizeof c);
+    memset(&test, 0, sizeof test);
+    sq_status st = sq_ema_modes_read(cli->ctx, cli->args[na], &test);
+    for (size_t a = 0; !st && a < na; a++)
+        st = sq_ema_modes_read(cli->ctx, cli->args[a], &an[a]);
+    for (size_t a = 0; !st && a < na; a++)
+        st = sq_ema_correlate(cli->ctx, &an[a], &test, &c[a]);
+    int code = sq_cli_fail(cli, st);
+    if (!code && cli->out_dir)
+        code = write_outputs(cli, an, c, na, &test);
+    if (!code)
+        code = report(cli, an, c, na, &test);
+    for (size_t a = 0; a < na; a++) {
+        sq_ema_mode_set_free(&an[a]);
+        sq_ema_correlation_free(&c[a]);
+    }
+    sq_ema_mode_set_free(&test);
+    return code;
+}
+
+static const sq_cli_option options[] = {{NULL, 0, 0, NULL}};
+
+const sq_cli_command sq_cmd_correlate = {
+    "correlate",
+    "test/analysis correlation: paired modes, % deviation table, MAC matrix",
+    "ANALYSIS.json [ANALYSIS2.json ...] TEST.json|TEST.csv [--json] [--out DIR]",
+    "Each ANALYSIS is the --json output of 'squeal modes' (analytic, fd, fe) or of\n"
+    "'squeal ema'; TEST is such a JSON or a CSV with frequency_hz[,nodal_diameters,\n"
+    "nodal_circles].  Modes pair one to one by MAC when both sides have shapes at >= 3 common\n"
+    "DOFs, else by nearest frequency (within the same nodal labels when both have them; a\n"
+    "repeated root of multiplicity 2 may pair twice).  --out writes correlation.csv and, for\n"
+    "MAC pairing, mac_METHOD.csv and mac_METHOD.png.",
+    options,
+    2,
+    MAXA + 1,
+    run,
+};

@@ -1,0 +1,305 @@
+/* cmd_ema.c: "squeal ema": modal parameters from measured FRFs (UFF 58): LSCF poles with a
+ * stabilisation diagram and automatic or manual selection, LSFD shapes; or peak picking and
+ * circle fits for a quick look. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "squeal/sq_ema.h"
+#include "squeal/sq_io.h"
+
+typedef struct {
+    sq_uff_file uff;
+    sq_ema_frf frf;
+    sq_ema_stab stab;
+    sq_ema_modal modal;
+    sq_ema_sdof *sdof;   /* peak / circle results */
+    size_t nsdof;
+    int method;          /* 0 lscf, 1 peak, 2 circle */
+    int manual;
+} ema_run;
+
+static void ema_free(ema_run *r)
+{
+    sq_uff_file_free(&r->uff);
+    sq_ema_frf_free(&r->frf);
+    sq_ema_stab_free(&r->stab);
+    sq_ema_modal_free(&r->modal);
+    free(r->sdof);
+}
+
+/* "--select 51.5,142,278" into freq[]; returns the count or -1. */
+static int parse_list(const char *text, double *freq, int max)
+{
+    int n = 0;
+    const char *p = text;
+    while (*p) {
+        char *end;
+        double v = strtod(p, &end);
+        if (end == p || !(v > 0) || n == max)
+            return -1;
+        freq[n++] = v;
+        p = end;
+        if (*p == ',')
+            p++;
+        else if (*p)
+            return -1;
+    }
+    return n;
+}
+
+static const char *const method_name[3] = {"lscf", "peak", "circle"};
+
+static int write_outputs(sq_cli *cli, ema_run *r)
+{
+    sq_ctx *ctx = cli->ctx;
+    sq_status st = SQ_OK;
+    char *path = NULL;
+    size_t nm = r->method ? r->nsdof : r->modal.nmodes, nch = r->frf.nch;
+    /* modes.csv */
+    static const char *const mh[] = {"mode", "frequency_hz", "damping_ratio", "mpc", "mpd_deg"};
+    double *d = calloc(nm * 5 + 1, sizeof *d);
+    if (!d)
+        return sq_cli_fail(cli, SQ_ERR_NOMEM);
+    for (size_t m = 0; m < nm; m++) {
+        double row[5] = {(double)m + 1, r->method ? r->sdof[m].freq_hz : r->modal.modes[m].freq_hz,
+                         r->method ? r->sdof[m].zeta : r->modal.modes[m].zeta,
+                         r->method ? NAN : r->modal.modes[m].mpc,
+                         r->method ? NAN : r->modal.modes[m].mpd_deg};
+        memcpy(d + 5 * m, row, sizeof row);
+    }
+    sq_table t = {nm, 5, mh, d};
+    char comment[200];
+    snprintf(comment, sizeof comment, "squeal ema (%s): damping_ratio = -Re(s)/|s|%s",
+             method_name[r->method],
+             r->frf.exp_tau > 0 ? ", corrected for the exponential window" : "");
+    path = sq_cli_out_path(cli, "modes.csv");
+    st = path ? sq_csv_write(ctx, path, &t, comment) : SQ_ERR_IO;
+    free(path);
+    free(d);
+    if (!st && r->method == 0) {
+        static const char *const sh[] = {"mode", "node", "direction", "real", "imag"};
+        d = calloc(nm * nch * 5 + 1, sizeof *d);
+        if (!d)
+            return sq_cli_fail(cli, SQ_ERR_NOMEM);
+        for (size_t m = 0; m < nm; m++)
+            for (size_t c = 0; c < nch; c++) {
+                double row[5] = {(double)m + 1, r->frf.dof_node[c], r->frf.dof_dir[c],
+                                 creal(r->modal.modes[m].shape[c]), cimag(r->modal.modes[m].shape[c])};
+                memcpy(d + 5 * (m * nch + c), row, sizeof row);
+            }
+        sq_table ts = {nm * nch, 5, sh, d};
+        path = sq_cli_out_path(cli, "shapes.csv");
+        st = path ? sq_csv_write(ctx, path, &ts, "mode shapes, largest component 1") : SQ_ERR_IO;
+        free(path);
+        free(d);
+        static const char *const ph[] = {"order", "frequency_hz", "damping_ratio",
+                                         "stable_frequency", "stable_damping", "stable_vector"};
+        size_t np = r->stab.npoles;
+        d = calloc(np * 6 + 1, sizeof *d);
+        if (!d)
+            return sq_cli_fail(cli, SQ_ERR_NOMEM);
+        for (size_t i = 0; i < np; i++) {
+            const sq_ema_pole *p = &r->stab.poles[i];
+            double row[6] = {p->order, p->freq_hz, p->zeta, (p->flags & SQ_EMA_STAB_FREQ) != 0,
+                             (p->flags & SQ_EMA_STAB_DAMP) != 0, (p->flags & SQ_EMA_STAB_VEC) != 0};
+            memcpy(d + 6 * i, row, sizeof row);
+        }
+        sq_table tp = {np, 6, ph, d};
+        path = st ? NULL : sq_cli_out_path(cli, "poles.csv");
+        if (!st)
+            st = path ? sq_csv_write(ctx, path, &tp, "LSCF poles of the stabilisation diagram")
+                      : SQ_ERR_IO;
+        free(path);
+        free(d);
+        path = st ? NULL : sq_cli_out_path(cli, "stabilisation.png");
+        if (!st)
+            st = path ? sq_ema_plot_stab(ctx, path, &r->frf, &r->stab) : SQ_ERR_IO;
+        free(path);
+        path = st ? NULL : sq_cli_out_path(cli, "synthesis.png");
+        if (!st)
+            st = path ? sq_ema_plot_synth(ctx, path, &r->frf, &r->modal) : SQ_ERR_IO;
+        free(path);
+        sq_uff_file shapes;
+        if (!st && !(st = sq_ema_modal_to_uff(ctx, &r->frf, &r->modal, &shapes))) {
+            path = sq_cli_out_path(cli, "shapes.uff");
+            st = path ? sq_uff_write(ctx, path, &shapes, 0) : SQ_ERR_IO;
+            free(path);
+            sq_uff_file_free(&shapes);
+        }
+    }
+    return sq_cli_fail(cli, st);
+}
+
+static cJSON *shape_json(const ema_run *r, size_t m)
+{
+    cJSON *o = cJSON_CreateObject();
+    cJSON *nodes = cJSON_AddArrayToObject(o, "nodes"), *dirs = cJSON_AddArrayToObject(o, "directions");
+    cJSON *re = cJSON_AddArrayToObject(o, "real"), *im = cJSON_AddArrayToObject(o, "imag");
+    for (size_t c = 0; c < r->frf.nch; c++) {
+        cJSON_AddItemToArray(nodes, cJSON_CreateNumber(r->frf.dof_node[c]));
+        cJSON_AddItemToArray(dirs, cJSON_CreateNumber(r->frf.dof_dir[c]));
+        cJSON_AddItemToArray(re, cJSON_CreateNumber(creal(r->modal.modes[m].shape[c])));
+        cJSON_AddItemToArray(im, cJSON_CreateNumber(cimag(r->modal.modes[m].shape[c])));
+    }
+    return o;
+}
+
+static int report(sq_cli *cli, const ema_run *r, const sq_ema_lscf_options *opt)
+{
+    size_t nm = r->method ? r->nsdof : r->modal.nmodes;
+    if (cli->json) {
+        cJSON *doc = cJSON_CreateObject();
+        cJSON_AddStringToObject(doc, "method", "ema");
+        cJSON_AddStringToObject(doc, "estimator", method_name[r->method]);
+        if (r->method == 0) {
+            cJSON_AddStringToObject(doc, "selection", r->manual ? "manual" : "automatic");
+            cJSON *crit = cJSON_AddObjectToObject(doc, "stability_criteria");
+            sq_cli_json_number(crit, "frequency_rel", opt->tol_freq);
+            sq_cli_json_number(crit, "damping_rel", opt->tol_damp);
+            sq_cli_json_number(crit, "vector_mac_min", opt->tol_mac);
+            sq_cli_json_number(crit, "min_fraction_of_orders", opt->min_fraction);
+            sq_cli_json_number(crit, "damping_ratio_max", opt->zeta_max);
+            sq_cli_json_number(doc, "exp_window_tau_s", r->frf.exp_tau);
+        }
+        cJSON *modes = cJSON_AddArrayToObject(doc, "modes");
+        for (size_t m = 0; m < nm; m++) {
+            cJSON *o = cJSON_CreateObject();
+            if (r->method) {
+                sq_cli_json_number(o, "frequency_hz", r->sdof[m].freq_hz);
+                sq_cli_json_number(o, "damping_ratio", r->sdof[m].zeta);
+            } else {
+                const sq_ema_mode *md = &r->modal.modes[m];
+                sq_cli_json_number(o, "frequency_hz", md->freq_hz);
+                sq_cli_json_number(o, "damped_frequency_hz", cimag(md->lambda) / (2 * 3.14159265358979));
+                sq_cli_json_number(o, "damping_ratio", md->zeta);
+                sq_cli_json_number(o, "mpc", md->mpc);
+                sq_cli_json_number(o, "mpd_deg", md->mpd_deg);
+                sq_cli_json_number(o, "model_order", r->stab.sel[m].order);
+                cJSON_AddItemToObject(o, "shape", shape_json(r, m));
+            }
+            cJSON_AddItemToArray(modes, o);
+        }
+        return sq_cli_print_json(cli, doc);
+    }
+    if (!sq_cli_human(cli))
+        return 0;
+    printf("%zu FRFs, %zu lines %.4g..%.4g Hz, %s\n", r->frf.nch, r->frf.nf, r->frf.freq[0],
+           r->frf.freq[r->frf.nf - 1],
+           r->frf.quantity == SQ_EMA_ACCELERANCE ? "accelerance"
+           : r->frf.quantity == SQ_EMA_MOBILITY  ? "mobility"
+                                                 : "receptance");
+    if (r->method == 0) {
+        printf("LSCF orders %d..%d; %s selection", opt->order_min, opt->order_max,
+               r->manual ? "manual" : "automatic");
+        if (!r->manual)
+            printf(" (stable: df < %.3g %%, dzeta < %.3g %%, MAC > %.3g, at >= %.0f %% of orders)",
+                   100 * opt->tol_freq, 100 * opt->tol_damp, opt->tol_mac, 100 * opt->min_fraction);
+        printf("\n\n%5s %12s %14s %8s %8s %6s\n", "mode", "frequency_hz", "damping_ratio", "mpc",
+               "mpd_deg", "order");
+        for (size_t m = 0; m < nm; m++) {
+            const sq_ema_mode *md = &r->modal.modes[m];
+            printf("%5zu %12.4f %14.6f %8.4f %8.2f %6d\n", m + 1, md->freq_hz, md->zeta, md->mpc,
+                   md->mpd_deg, r->stab.sel[m].order);
+        }
+        double e = 0;
+        for (size_t c = 0; c < r->frf.nch; c++)
+            e = fmax(e, r->modal.fit_error[c]);
+        printf("\nLSFD synthesis: largest relative rms error %.3g\n", e);
+    } else {
+        printf("%s\n\n%5s %12s %14s\n", r->method == 1 ? "peak picking, half-power damping"
+                                                       : "circle fit (Kennedy-Pancu) of the mobility",
+               "mode", "frequency_hz", "damping_ratio");
+        for (size_t m = 0; m < nm; m++)
+            printf("%5zu %12.4f %14.6f\n", m + 1, r->sdof[m].freq_hz, r->sdof[m].zeta);
+    }
+    return 0;
+}
+
+static int run(sq_cli *cli)
+{
+    sq_ctx *ctx = cli->ctx;
+    double fmin = 0, fmax = 0, tau = -1, threshold = 0.01;
+    long order_max = 40;
+    if (sq_cli_opt_real(cli, "fmin", 0, 1e9, &fmin) < 0 ||
+        sq_cli_opt_real(cli, "fmax", 0, 1e9, &fmax) < 0 ||
+        sq_cli_opt_long(cli, "order-max", 2, 1000, &order_max) < 0 ||
+        sq_cli_opt_real(cli, "exp-tau", 0, 1e6, &tau) < 0 ||
+        sq_cli_opt_real(cli, "threshold", 0, 1, &threshold) < 0)
+        return 2;
+    if (fmax > 0 && fmax <= fmin)
+        return sq_cli_usage_error(cli, "--fmax %g must be above --fmin %g", fmax, fmin);
+    ema_run r = {0};
+    const char *method = sq_cli_opt(cli, "method");
+    if (method) {
+        for (r.method = 0; r.method < 3 && strcmp(method, method_name[r.method]) != 0; r.method++) {
+        }
+        if (r.method == 3)
+            return sq_cli_usage_error(cli, "--method %s: accepted: lscf | peak | circle", method);
+    }
+    double sel[256];
+    int nsel = 0;
+    const char *select = sq_cli_opt(cli, "select");
+    if (select && (nsel = parse_list(select, sel, 256)) <= 0)
+        return sq_cli_usage_error(cli, "--select %s: expected frequencies in Hz separated by "
+                                  "commas, each > 0", select);
+    r.manual = nsel > 0;
+    sq_ema_lscf_options opt;
+    sq_ema_lscf_defaults(&opt);
+    opt.order_max = (int)order_max;
+    sq_status st = sq_uff_read(ctx, cli->args[0], &r.uff);
+    if (!st)
+        st = sq_ema_frf_from_uff(ctx, &r.uff, fmin, fmax, &r.frf);
+    if (!st && tau >= 0)
+        r.frf.exp_tau = tau;
+    if (!st && r.method == 0) {
+        st = sq_ema_lscf(ctx, &r.frf, &opt, &r.stab);
+        if (!st)
+            st = r.manual ? sq_ema_select_manual(ctx, &r.stab, sel, (size_t)nsel)
+                          : sq_ema_select_auto(ctx, &opt, &r.stab);
+        if (!st)
+            st = sq_ema_lsfd(ctx, &r.frf, r.stab.sel, r.stab.nsel, &r.modal);
+    } else if (!st) {
+        st = sq_ema_peak_pick(ctx, &r.frf, threshold, &r.sdof, &r.nsdof);
+        for (size_t m = 0; !st && r.method == 2 && m < r.nsdof; m++)
+            st = sq_ema_circle_fit(ctx, &r.frf, r.frf.nch, r.sdof[m].freq_hz, &r.sdof[m]);
+    }
+    int code = st ? sq_cli_fail(cli, st) : 0;
+    if (!code && cli->out_dir)
+        code = write_outputs(cli, &r);
+    if (!code)
+        code = report(cli, &r, &opt);
+    ema_free(&r);
+    return code;
+}
+
+static const sq_cli_option options[] = {
+    {"fmin", 1, 0, "lowest frequency fitted, Hz (default: the first line)"},
+    {"fmax", 1, 0, "highest frequency fitted, Hz (default: the last line)"},
+    {"order-max", 1, 0, "highest LSCF model order of the stabilisation diagram (default 40)"},
+    {"select", 1, 0, "manual selection: pole frequencies in Hz, comma-separated"},
+    {"method", 1, 0, "lscf (default) | peak (half-power) | circle (circle fit)"},
+    {"exp-tau", 1, 0, "exponential-window time constant of the FRFs, s (default: from the file)"},
+    {"threshold", 1, 0, "peak picking: peaks above this fraction of the largest (default 0.01)"},
+    {NULL, 0, 0, NULL},
+};
+
+const sq_cli_command sq_cmd_ema = {
+    "ema",
+    "modal parameters from measured FRFs (UFF 58): LSCF, LSFD, peak picking, circle fit",
+    "FILE.uff [--fmin HZ] [--fmax HZ] [--order-max N] [--select F1,F2,..] [--method lscf|peak|circle] [--json] [--out DIR]",
+    "Reads the FRFs (dataset 58, ASCII or binary) of FILE.  LSCF poles are computed for model\n"
+    "orders 2, 4, .. --order-max; a pole is stable when, against the nearest pole of the\n"
+    "previous order, its frequency changes < 1 %, its damping < 5 % and its vector (numerator\n"
+    "residues) keeps MAC > 0.98.  Automatic selection keeps clusters of fully stable poles\n"
+    "present at >= 30 % of the orders (at least 3), 0 < zeta < 0.2, and takes the pole nearest\n"
+    "the cluster's median frequency.  LSFD then fits residues with lower and upper residuals.\n"
+    "--out writes modes.csv, shapes.csv, poles.csv, stabilisation.png, synthesis.png and\n"
+    "shapes.uff (dataset 55).",
+    options,
+    1,
+    1,
+    run,
+};
