@@ -27,3 +27,15 @@ foreach(src ${SQ_CLI_TESTS})
   set_tests_properties(cli_${name} PROPERTIES SKIP_RETURN_CODE 77
     ENVIRONMENT "SQUEAL=$<TARGET_FILE:squeal_cli>;SQ_SOURCE_DIR=${PROJECT_SOURCE_DIR};SQ_SHARED_DIR=${PROJECT_SOURCE_DIR}/../shared;SQ_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/cli-tmp/${name};OMP_NUM_THREADS=2")
 endforeach()
+
+# Failing-allocator tests (test_*_alloc) also run under valgrind, which fails on any leak.
+find_program(VALGRIND valgrind)
+if(VALGRIND)
+  foreach(src ${SQ_UNIT_TESTS})
+    get_filename_component(name ${src} NAME_WE)
+    if(name MATCHES "_alloc$")
+      add_test(NAME memcheck_${name} COMMAND ${VALGRIND} --quiet --leak-check=full
+        --errors-for-leak-kinds=definite,indirect --error-exitcode=1 $<TARGET_FILE:${name}>)
+    endif()
+  endforeach()
+endif()
