@@ -122,6 +122,9 @@ install(TARGETS squeal squeal_static squeal_cli
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/squeal DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The .pc file finds its prefix relative to itself, so an installed tree can move.
+file(RELATIVE_PATH SQ_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+string(REGEX REPLACE "/$" "" SQ_PC_TO_PREFIX "${SQ_PC_TO_PREFIX}")
 configure_file(squeal.pc.in squeal.pc @ONLY)
 install(FILES ${CMAKE_BINARY_DIR}/squeal.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
