@@ -1,0 +1,88 @@
+/* test_ema_sdof.c: peak picking (half-power), circle fit and correlation pairing on exact
+ * single-mode FRFs H = 1 / (k - m w^2 + i c w) (Ewins, "Modal Testing", sec. 2.2) and on
+ * hand-made mode sets whose right pairing is known. */
+#include <complex.h>
+
+#include "sq_test.h"
+#include "squeal/sq_ema.h"
+
+int main(void)
+{
+    sq_ctx *ctx = sq_ctx_create();
+    const double fn = 100.0, zeta = 0.01, wn = 2 * M_PI * fn;
+    sq_ema_frf frf;
+    SQ_CHECK_STATUS(sq_ema_frf_alloc(ctx, &frf, 801, 1), SQ_OK, ctx);
+    for (size_t k = 0; k < frf.nf; k++) {
+        frf.freq[k] = 80.0 + 0.05 * (double)k;
+        double w = 2 * M_PI * frf.freq[k];
+        frf.h[k] = 1.0 / (wn * wn - w * w + 2 * I * zeta * wn * w);
+    }
+    frf.quantity = SQ_EMA_RECEPTANCE;
+    sq_ema_sdof *pk;
+    size_t np;
+    SQ_CHECK_STATUS(sq_ema_peak_pick(ctx, &frf, 0.01, &pk, &np), SQ_OK, ctx);
+    SQ_CHECK(np == 1, "one peak");
+    if (np == 1) {
+        /* Receptance peak at wn sqrt(1 - 2 zeta^2); half-power bandwidth = 2 zeta wn (+O(zeta^2)). */
+        SQ_CHECK_REL(pk[0].freq_hz, fn * sqrt(1 - 2 * zeta * zeta), 1e-4, "receptance peak");
+        SQ_CHECK_REL(pk[0].zeta, zeta, 0.02, "half-power damping");
+    }
+    free(pk);
+    sq_ema_sdof cf;
+    SQ_CHECK_STATUS(sq_ema_circle_fit(ctx, &frf, 0, 100.0, &cf), SQ_OK, ctx);
+    /* The mobility of a viscous SDOF is an exact circle: the fit returns wn and zeta. */
+    SQ_CHECK_REL(cf.freq_hz, fn, 2e-4, "circle-fit natural frequency");
+    SQ_CHECK_REL(cf.zeta, zeta, 0.02, "circle-fit damping");
+    printf("peak/circle: %.4f Hz zeta %.5f\n", cf.freq_hz, cf.zeta);
+    sq_ema_frf_free(&frf);
+
+    /* Pairing by frequency within nodal labels: the 2-diameter test mode must skip the nearer
+     * 0-diameter analysis mode; a doublet (multiplicity 2) may take two split test modes. */
+    sq_ema_mode_ref am[3] = {{1000, 0, 0, 1, 0, NULL, NULL, NULL},
+                             {1050, 2, 0, 2, 0, NULL, NULL, NULL},
+                             {2000, 3, 0, 2, 0, NULL, NULL, NULL}};
+    sq_ema_mode_ref tm[3] = {{1010, 2, 0, 1, 0, NULL, NULL, NULL},
+                             {1060, 2, 0, 1, 0, NULL, NULL, NULL},
+                             {1990, -1, -1, 1, 0, NULL, NULL, NULL}};
+    sq_ema_mode_set an = {"analytic", 3, am}, te = {"test", 3, tm};
+    sq_ema_correlation c;
+    SQ_CHECK_STATUS(sq_ema_correlate(ctx, &an, &te, &c), SQ_OK, ctx);
+    SQ_CHECK(c.pairing == SQ_EMA_PAIR_FREQ, "no shapes: frequency pairing");
+    SQ_CHECK(c.pairs[0].analysis == 1 && c.pairs[1].analysis == 1 && c.pairs[2].analysis == 2,
+             "labels respected, doublet paired twice");
+    SQ_CHECK_REL(c.pairs[0].deviation_pct, 100.0 * (1050.0 - 1010.0) / 1010.0, 1e-12,
+                 "deviation 100 (f_a - f_t) / f_t");
+    sq_ema_correlation_free(&c);
+
+    /* Pairing by MAC: analysis shapes are the test shapes in another order, with frequencies
+     * that would mislead a frequency pairing. */
+    int nodes[4] = {1, 2, 3, 4}, dirs[4] = {3, 3, 3, 3};
+    double complex s[3][4] = {{1, 1, 1, 1}, {1, 0.5, -0.5, -1}, {1, -1, -1, 1}};
+    sq_ema_mode_ref a2[3], t2[3];
+    for (int i = 0; i < 3; i++) {
+        t2[i] = (sq_ema_mode_ref){100.0 * (i + 1), -1, -1, 1, 4, nodes, dirs, s[i]};
+        a2[i] = (sq_ema_mode_ref){100.0 * (i + 1) + 60, -1, -1, 1, 4, nodes, dirs, s[(i + 1) % 3]};
+    }
+    sq_ema_mode_set an2 = {"fe", 3, a2}, te2 = {"test", 3, t2};
+    SQ_CHECK_STATUS(sq_ema_correlate(ctx, &an2, &te2, &c), SQ_OK, ctx);
+    SQ_CHECK(c.pairing == SQ_EMA_PAIR_MAC && c.ncommon == 4, "MAC pairing on 4 common DOFs");
+    for (int t = 0; t < 3; t++) {
+        SQ_CHECK(c.pairs[t].analysis == (size_t)((t + 2) % 3), "paired by shape");
+        SQ_CHECK_REL(c.pairs[t].mac, 1.0, 1e-12, "identical shapes: MAC 1");
+        SQ_CHECK(c.pairs[t].doubt == 0, "clear pair");
+    }
+    /* MAC of orthogonal vectors 0: (1,1,1,1) . (1,-1,-1,1) = 0. */
+    SQ_CHECK_ABS(c.mac[0 * 3 + 0], sq_ema_mac(s[1], s[0], 4), 1e-15, "matrix entry = sq_ema_mac");
+    SQ_CHECK_ABS(sq_ema_mac(s[0], s[2], 4), 0.0, 1e-15, "orthogonal shapes: MAC 0");
+    sq_ema_correlation_free(&c);
+    /* MPC: a real vector 1, a circularly complex one 0 (Pappa 1993). */
+    double mpc, mpd;
+    double complex real_v[3] = {1, -2, 0.5}, circ[4] = {1, I, -1, -I};
+    sq_ema_mpc(real_v, 3, &mpc, &mpd);
+    SQ_CHECK_REL(mpc, 1.0, 1e-12, "real vector MPC 1");
+    SQ_CHECK_ABS(mpd, 0.0, 1e-9, "real vector MPD 0");
+    sq_ema_mpc(circ, 4, &mpc, &mpd);
+    SQ_CHECK_ABS(mpc, 0.0, 1e-12, "circular vector MPC 0");
+    sq_ctx_free(ctx);
+    SQ_TEST_DONE();
+}
