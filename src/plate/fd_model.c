@@ -151,9 +151,21 @@ void sq_fd_apply_row(const sq_fd_model *m, const double *restrict x, size_t iu,
             for (int dj = -2; dj <= 2; dj++)
                 yr[j] += c[dj + 2] * xr[wrap(j + dj, nt)];
         const double c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3], c4 = c[4];
+        /* interior rings have 1 + 3 + 5 + 3 + 1 taps: skip the zero ones */
+        if (c0 == 0 && c4 == 0 && c1 == 0 && c3 == 0) {
 #pragma omp simd
-        for (long j = 2; j < nt - 2; j++)
-            yr[j] += c0 * xr[j - 2] + c1 * xr[j - 1] + c2 * xr[j] + c3 * xr[j + 1] + c4 * xr[j + 2];
+            for (long j = 2; j < nt - 2; j++)
+                yr[j] += c2 * xr[j];
+        } else if (c0 == 0 && c4 == 0) {
+#pragma omp simd
+            for (long j = 2; j < nt - 2; j++)
+                yr[j] += c1 * xr[j - 1] + c2 * xr[j] + c3 * xr[j + 1];
+        } else {
+#pragma omp simd
+            for (long j = 2; j < nt - 2; j++)
+                yr[j] += c0 * xr[j - 2] + c1 * xr[j - 1] + c2 * xr[j] + c3 * xr[j + 1] +
+                         c4 * xr[j + 2];
+        }
         for (long j = nt - 2 > 2 ? nt - 2 : 2; j < nt; j++)
             for (int dj = -2; dj <= 2; dj++)
                 yr[j] += c[dj + 2] * xr[wrap(j + dj, nt)];

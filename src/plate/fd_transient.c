@@ -3,6 +3,7 @@
  * average acceleration (beta = 1/4, gamma = 1/2, unconditionally stable); Hughes, The Finite
  * Element Method, 1987, sec. 9.1-9.3. */
 #include <math.h>
+#include <omp.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -172,12 +173,17 @@ static double cd_step(const sq_fd_model *m, const double *w, double *wold, doubl
             cd_ring(m, w, wold, a, kd, inv, rowbuf, iu, &big, &sum);
         return isfinite(sum) ? big : sum;
     }
-#pragma omp parallel for schedule(static) reduction(max : big) reduction(+ : sum)
-    for (long iu = 0; iu < nu; iu++) {
-        double b = 0, s = 0;
-        cd_ring(m, w, wold, a, kd, inv, rowbuf + iu * nt, iu, &b, &s);
-        big = b > big ? b : big;
-        sum += s;
+#pragma omp parallel reduction(max : big) reduction(+ : sum)
+    {
+        /* one ring of A w per thread, so that it stays in cache (nu >= threads rings exist) */
+        double *aw = rowbuf + (long)omp_get_thread_num() * nt;
+#pragma omp for schedule(static)
+        for (long iu = 0; iu < nu; iu++) {
+            double b = 0, s = 0;
+            cd_ring(m, w, wold, a, kd, inv, aw, iu, &b, &s);
+            big = b > big ? b : big;
+            sum += s;
+        }
     }
     return isfinite(sum) ? big : sum;
 }
@@ -186,7 +192,7 @@ static sq_status run_cd(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_problem *
                         size_t steps, recorder *rc, double *buf)
 {
     size_t n = m->n;
-    double *w = buf, *wo = buf + n, *pr = buf + 2 * n, *rows = buf + 3 * n;
+    double *w = buf, *wo = buf + n, *pr = buf + 2 * n, *rows = buf + 3 * n; /* 2n + threads x nt */
     double rho = m->mass, a = p->transient.damping * dt / (2 * rho), k = dt * dt / rho;
     /* start from rest: w^-1 = dt^2 / 2 * p(0) / rho h */
     sq_fd_problem_pressure(m, p, 0.0, pr);
@@ -301,7 +307,7 @@ sq_status sq_fd_respond(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_problem *
     out->probe = sq_calloc(ctx, out->nsamples * (out->nprobes ? out->nprobes : 1), sizeof(double));
     out->snap_time = sq_calloc(ctx, out->nsnap ? out->nsnap : 1, sizeof(double));
     out->snap = sq_calloc(ctx, (out->nsnap ? out->nsnap : 1) * field, sizeof(double));
-    double *buf = sq_calloc(ctx, 5 * m->n, sizeof(double));
+    double *buf = sq_calloc(ctx, 5 * m->n + (size_t)omp_get_max_threads() * m->nt, sizeof(double));
     if (!out->time || !out->probe || !out->snap_time || !out->snap || !buf)
         st = SQ_ERR_NOMEM;
     else if (p->transient.method == SQ_FD_CENTRAL_DIFFERENCE)
