@@ -103,6 +103,8 @@ static int run(sq_cli *cli)
     if (code)
         return code;
     /* method dispatch */
+    if (strcmp(method, "fe") == 0)
+        return sq_modes_run_fe(cli);
     if (strcmp(method, "fd") == 0)
         return sq_modes_run_fd(cli);
     if (strcmp(method, "analytic") == 0)
