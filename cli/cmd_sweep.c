@@ -65,7 +65,7 @@ static sq_status plot(sq_cli *cli, const sq_dyn_sweep_spec *spec, const sq_dyn_s
     if (!path)
         return SQ_ERR_IO;
     sq_status s;
-    if (r->naxis == 2) {
+    if (r->naxis == 2 && r->n0 > 1 && r->n1 > 1) {
         snprintf(title, sizeof title, "Largest real part of the eigenvalues (1/s)");
         sq_plot_axes ax = {title, spec->axis[0].path, spec->axis[1].path, 0, 0, 800, 650};
         s = sq_plot_map(cli->ctx, path, &ax, r->value0, r->n0, r->value1, r->n1, r->max_real,

@@ -16,7 +16,7 @@ extern "C" {
 
 typedef enum {
     SQ_DYN_LAW_COULOMB,      /* mu_k in slip, mu_s holds in stick */
-    SQ_DYN_LAW_LINEAR_SLOPE, /* mu_s - beta |v_r| (the thesis, sec. 4.1.1) */
+    SQ_DYN_LAW_LINEAR_SLOPE, /* mu_s - beta v_r, signed v_r (the thesis, sec. 4.1.1) */
     SQ_DYN_LAW_STRIBECK,     /* mu_k + (mu_s - mu_k) exp(-|v_r| / v_s) */
     SQ_DYN_LAW_TABLE         /* piecewise linear mu(|v_r|) from a CSV */
 } sq_dyn_law;

@@ -37,10 +37,29 @@ static double crossing_period(const double *t, const double *x, size_t stride, s
     return period;
 }
 
-/* Hann-windowed one-sided amplitude spectrum of every dof over samples [i0, i1). */
+/* Largest 2^a 3^b 5^c <= n: FFTW is fastest on such lengths. */
+static size_t smooth_size(size_t n)
+{
+    for (size_t L = n; L > 1; L--) {
+        size_t q = L;
+        while (q % 2 == 0)
+            q /= 2;
+        while (q % 3 == 0)
+            q /= 3;
+        while (q % 5 == 0)
+            q /= 5;
+        if (q == 1)
+            return L;
+    }
+    return 1;
+}
+
+/* Hann-windowed one-sided amplitude spectrum of every dof over the last samples of
+ * [i0, i1) (a smooth FFT length). */
 static sq_status spectrum(sq_ctx *ctx, sq_dyn_result *r, size_t i0, size_t i1, double dt)
 {
-    const size_t L = i1 - i0, n = r->ndof, nf = L / 2 + 1;
+    const size_t L = smooth_size(i1 - i0), n = r->ndof, nf = L / 2 + 1;
+    i0 = i1 - L;
     double *in = fftw_malloc(L * sizeof *in);
     fftw_complex *outc = fftw_malloc(nf * sizeof *outc);
     r->freq = sq_calloc(ctx, nf, sizeof *r->freq);

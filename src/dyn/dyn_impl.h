@@ -47,8 +47,8 @@ typedef struct {
 sq_status dyn_sys_build(sq_ctx *ctx, const sq_dyn_model *m, dyn_sys *S);
 void dyn_sys_free(dyn_sys *S);
 
-/* Friction coefficient mu(|v_r|) of a contact's law (>= 0 argument). */
-double dyn_mu(const dyn_contact *c, double speed_abs);
+/* Friction coefficient mu(v_r) of a contact's law (signed v_r: linear_slope is not even). */
+double dyn_mu(const dyn_contact *c, double vr);
 
 /* Accelerations a (n + 1) for state y at time t with contact modes mode[] and slip
  * directions dir[] (+1/-1).  Fills S->N and, for stuck contacts, S->lambda.

@@ -371,7 +371,7 @@ static void read_simulate(sq_config *cfg, sq_dyn_model *m)
     sq_config_real(cfg, "simulate", "atol", &m->atol, tol);
     sq_real_spec frac = {0, 0.5, 0, 1, 1, 1, ""};
     sq_config_real(cfg, "simulate", "settle_fraction", &m->settle_fraction, frac);
-    if (have && isfinite(m->duration) && m->time_step > m->duration)
+    if (have && m->duration > 0 && m->time_step > m->duration)
         sq_config_problem(cfg, "simulate", "time_step",
                           "time_step = %g s in [simulate] exceeds duration = %g s", m->time_step,
                           m->duration);

@@ -152,17 +152,18 @@ static double interp(const double *x, const double *y, size_t n, double t)
     return y[lo] + w * (y[hi] - y[lo]);
 }
 
-double dyn_mu(const dyn_contact *c, double u)
+double dyn_mu(const dyn_contact *c, double vr)
 {
     switch (c->law) {
     case SQ_DYN_LAW_COULOMB:
         return c->mu_k;
     case SQ_DYN_LAW_LINEAR_SLOPE:
-        return c->mu_s - c->beta * u;
+        /* signed v_r, as the thesis writes it (sec. 4.1.1): (mu_s - beta v_r) N sgn(v_r) */
+        return c->mu_s - c->beta * vr;
     case SQ_DYN_LAW_STRIBECK:
-        return c->mu_k + (c->mu_s - c->mu_k) * exp(-u / c->v_s);
+        return c->mu_k + (c->mu_s - c->mu_k) * exp(-fabs(vr) / c->v_s);
     case SQ_DYN_LAW_TABLE:
-        return interp(c->tv, c->tmu, c->ntab, u);
+        return interp(c->tv, c->tmu, c->ntab, fabs(vr));
     }
     return 0;
 }
@@ -204,7 +205,7 @@ int dyn_accel(dyn_sys *S, double t, const double *y, const unsigned char *mode,
         S->lambda[i] = 0;
         if (mode[i] == SQ_DYN_SLIP) {
             const double vr = c->speed + v[c->c] - v[c->s];
-            const double ff = dyn_mu(c, fabs(vr)) * (N > 0 ? N : 0) * dir[i];
+            const double ff = dyn_mu(c, vr) * (N > 0 ? N : 0) * dir[i];
             F[c->s] += ff;
             F[c->c] -= ff;
         } else if (mode[i] == SQ_DYN_STICK) {
