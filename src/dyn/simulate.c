@@ -62,25 +62,8 @@ void dyn_record(const dyn_sys *S, sq_dyn_result *r, size_t k, double t, const do
     r->t[k] = t;
     memcpy(r->x + k * n, y, n * sizeof *y);
     memcpy(r->v + k * n, y + n + 1, n * sizeof *y);
-    /* the normal loads of the state itself: S->N holds the last evaluation, which the
-     * integrators made at this state or at a stage near it, so recompute exactly */
     for (size_t i = 0; i < nc; i++) {
-        const dyn_contact *c = &S->c[i];
-        double N = c->preload;
-        const double *x = y, *v = y + n + 1;
-        for (int q = 0; q < c->nterm; q++) {
-            int e = c->term[q];
-            double f;
-            if (e < S->ns) {
-                double d = x[S->sa[e]] - x[S->sb[e]];
-                f = d * (S->sk[e] + S->sk3[e] * d * d);
-            } else {
-                e -= S->ns;
-                f = S->dc[e] * (v[S->da[e]] - v[S->db[e]]);
-            }
-            N += c->tsign[q] * f;
-        }
-        r->normal[k * nc + i] = N;
+        r->normal[k * nc + i] = dyn_normal(&S->c[i], y, S->n);
         r->mode[k * nc + i] = mode[i];
     }
 }

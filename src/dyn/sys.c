@@ -34,22 +34,17 @@ static void *carve(carver *cv, size_t bytes)
 static size_t layout(const sq_dyn_model *m, dyn_sys *S, char *base)
 {
     carver cv = {base, 0};
-    size_t n = m->ndof, ns = m->nspring, nd = m->ndamper, nc = m->nfriction, nf = m->nforce;
-    S->sa = carve(&cv, ns * sizeof(int));
-    S->sb = carve(&cv, ns * sizeof(int));
-    S->sk = carve(&cv, ns * sizeof(double));
-    S->sk3 = carve(&cv, ns * sizeof(double));
-    S->da = carve(&cv, nd * sizeof(int));
-    S->db = carve(&cv, nd * sizeof(int));
-    S->dc = carve(&cv, nd * sizeof(double));
-    S->fd = carve(&cv, nf * sizeof(int));
-    S->fv = carve(&cv, nf * sizeof(double));
+    size_t n = m->ndof, nc = m->nfriction, nf = m->nforce, ns = m->nspring;
+    S->AK = carve(&cv, n * n * sizeof(double));
+    S->AC = carve(&cv, n * n * sizeof(double));
+    S->a0 = carve(&cv, (n + 1) * sizeof(double));
+    S->ca = carve(&cv, ns * sizeof(int));
+    S->cb = carve(&cv, ns * sizeof(int));
+    S->ck3 = carve(&cv, ns * sizeof(double));
     S->tfd = carve(&cv, nf * sizeof(int));
     S->tf = carve(&cv, nf * sizeof(*S->tf));
     S->invm = carve(&cv, (n + 1) * sizeof(double));
     S->c = carve(&cv, nc * sizeof(dyn_contact));
-    S->F = carve(&cv, (n + 1) * sizeof(double));
-    S->ef = carve(&cv, (ns + nd + 1) * sizeof(double));
     S->N = carve(&cv, (nc + 1) * sizeof(double));
     S->lambda = carve(&cv, (nc + 1) * sizeof(double));
     S->stuck = carve(&cv, (nc + 1) * sizeof(int));
@@ -57,15 +52,22 @@ static size_t layout(const sq_dyn_model *m, dyn_sys *S, char *base)
     S->r = carve(&cv, (nc + 1) * sizeof(double));
     S->ipiv = carve(&cv, (nc + 1) * sizeof(int));
     for (size_t i = 0; i < nc; i++) {
-        dyn_contact *c = base ? &S->c[i] : NULL;
-        int *term = carve(&cv, m->frictions[i].nnormal * sizeof(int));
-        double *tsign = carve(&cv, m->frictions[i].nnormal * sizeof(double));
-        if (c) {
-            c->term = term;
-            c->tsign = tsign;
-        }
+        dyn_term *term = carve(&cv, m->frictions[i].nnormal * sizeof(dyn_term));
+        if (base)
+            S->c[i].term = term;
     }
     return cv.off + 16;
+}
+
+/* Add a two-node element of coefficient k between slots a, b to the n x n matrix A. */
+static void stamp(double *A, int n, int a, int b, double k)
+{
+    A[a * n + a] += k;
+    if (b < n) {
+        A[a * n + b] -= k;
+        A[b * n + a] -= k;
+        A[b * n + b] += k;
+    }
 }
 
 sq_status dyn_sys_build(sq_ctx *ctx, const sq_dyn_model *m, dyn_sys *S)
@@ -77,22 +79,27 @@ sq_status dyn_sys_build(sq_ctx *ctx, const sq_dyn_model *m, dyn_sys *S)
         return SQ_ERR_NOMEM;
     char *base = (char *)(((uintptr_t)S->mem + 15) & ~(uintptr_t)15);
     layout(m, S, base);
-    int n = (int)m->ndof;
+    const int n = (int)m->ndof;
     S->n = n;
-    S->ns = (int)m->nspring;
-    S->nd = (int)m->ndamper;
     S->nc = (int)m->nfriction;
 #define SLOT(i) ((i) == SQ_DYN_GROUND ? n : (i))
-    for (int i = 0; i < S->ns; i++) {
-        S->sa[i] = SLOT(m->springs[i].a);
-        S->sb[i] = SLOT(m->springs[i].b);
-        S->sk[i] = m->springs[i].stiffness;
-        S->sk3[i] = m->springs[i].cubic;
+    for (int i = 0; i < n; i++)
+        S->invm[i] = 1.0 / m->dofs[i].mass;
+    S->invm[n] = 0;
+    for (size_t i = 0; i < m->nspring; i++) {
+        const sq_dyn_spring *sp = &m->springs[i];
+        stamp(S->AK, n, sp->a, SLOT(sp->b), sp->stiffness);
+        if (sp->cubic != 0) {
+            S->ca[S->n3] = sp->a;
+            S->cb[S->n3] = SLOT(sp->b);
+            S->ck3[S->n3++] = sp->cubic;
+        }
     }
-    for (int i = 0; i < S->nd; i++) {
-        S->da[i] = SLOT(m->dampers[i].a);
-        S->db[i] = SLOT(m->dampers[i].b);
-        S->dc[i] = m->dampers[i].damping;
+    for (size_t i = 0; i < m->ndamper; i++)
+        stamp(S->AC, n, m->dampers[i].a, SLOT(m->dampers[i].b), m->dampers[i].damping);
+    for (int i = 0; i < n * n; i++) {
+        S->AK[i] *= S->invm[i / n];
+        S->AC[i] *= S->invm[i / n];
     }
     for (size_t i = 0; i < m->nforce; i++) {
         const sq_dyn_force *f = &m->forces[i];
@@ -100,13 +107,9 @@ sq_status dyn_sys_build(sq_ctx *ctx, const sq_dyn_model *m, dyn_sys *S)
             S->tfd[S->ntf] = f->dof;
             S->tf[S->ntf++] = f;
         } else {
-            S->fd[S->nf] = f->dof;
-            S->fv[S->nf++] = f->value;
+            S->a0[f->dof] += f->value * S->invm[f->dof];
         }
     }
-    for (int i = 0; i < n; i++)
-        S->invm[i] = 1.0 / m->dofs[i].mass;
-    S->invm[n] = 0;
     for (int i = 0; i < S->nc; i++) {
         const sq_dyn_friction *f = &m->frictions[i];
         dyn_contact *c = &S->c[i];
@@ -116,8 +119,20 @@ sq_status dyn_sys_build(sq_ctx *ctx, const sq_dyn_model *m, dyn_sys *S)
         c->preload = f->preload;
         c->nterm = (int)f->nnormal;
         for (int k = 0; k < c->nterm; k++) {
-            c->term[k] = f->normal[k].index + (f->normal[k].is_damper ? S->ns : 0);
-            c->tsign[k] = f->normal[k].sign;
+            const sq_dyn_normal_term *nt = &f->normal[k];
+            dyn_term *t = &c->term[k];
+            memset(t, 0, sizeof *t);
+            t->sign = nt->sign;
+            if (nt->is_damper) {
+                t->a = m->dampers[nt->index].a;
+                t->b = SLOT(m->dampers[nt->index].b);
+                t->c = m->dampers[nt->index].damping;
+            } else {
+                t->a = m->springs[nt->index].a;
+                t->b = SLOT(m->springs[nt->index].b);
+                t->k = m->springs[nt->index].stiffness;
+                t->k3 = m->springs[nt->index].cubic;
+            }
         }
         c->law = f->law;
         c->mu_s = f->mu_s;
@@ -132,91 +147,10 @@ sq_status dyn_sys_build(sq_ctx *ctx, const sq_dyn_model *m, dyn_sys *S)
     return SQ_OK;
 }
 
-/* Piecewise linear interpolation, held constant beyond the ends (GSL's interpolators refuse
- * to extrapolate, and a friction table or force history must be held past its last row). */
-static double interp(const double *x, const double *y, size_t n, double t)
+/* The constraint forces of the nstuck stuck contacts S->stuck[] on accelerations a. */
+int dyn_constrain(dyn_sys *S, double *a, int nstuck)
 {
-    if (t <= x[0])
-        return y[0];
-    if (t >= x[n - 1])
-        return y[n - 1];
-    size_t lo = 0, hi = n - 1;
-    while (hi - lo > 1) {
-        size_t mid = (lo + hi) / 2;
-        if (x[mid] <= t)
-            lo = mid;
-        else
-            hi = mid;
-    }
-    double w = (t - x[lo]) / (x[hi] - x[lo]);
-    return y[lo] + w * (y[hi] - y[lo]);
-}
-
-double dyn_mu(const dyn_contact *c, double vr)
-{
-    switch (c->law) {
-    case SQ_DYN_LAW_COULOMB:
-        return c->mu_k;
-    case SQ_DYN_LAW_LINEAR_SLOPE:
-        /* signed v_r, as the thesis writes it (sec. 4.1.1): (mu_s - beta v_r) N sgn(v_r) */
-        return c->mu_s - c->beta * vr;
-    case SQ_DYN_LAW_STRIBECK:
-        return c->mu_k + (c->mu_s - c->mu_k) * exp(-fabs(vr) / c->v_s);
-    case SQ_DYN_LAW_TABLE:
-        return interp(c->tv, c->tmu, c->ntab, fabs(vr));
-    }
-    return 0;
-}
-
-int dyn_accel(dyn_sys *S, double t, const double *y, const unsigned char *mode,
-              const signed char *dir, double *a)
-{
-    const int n = S->n, ns = S->ns, nd = S->nd;
-    const double *x = y, *v = y + n + 1;
-    double *F = S->F, *ef = S->ef;
-    for (int i = 0; i <= n; i++)
-        F[i] = 0;
-    for (int i = 0; i < S->nf; i++)
-        F[S->fd[i]] += S->fv[i];
-    for (int i = 0; i < S->ntf; i++)
-        F[S->tfd[i]] += interp(S->tf[i]->t, S->tf[i]->f, S->tf[i]->ntable, t);
-    for (int i = 0; i < ns; i++) {
-        const int ia = S->sa[i], ib = S->sb[i];
-        const double d = x[ia] - x[ib];
-        const double f = d * (S->sk[i] + S->sk3[i] * d * d);
-        ef[i] = f;
-        F[ia] -= f;
-        F[ib] += f;
-    }
-    for (int i = 0; i < nd; i++) {
-        const int ia = S->da[i], ib = S->db[i];
-        const double f = S->dc[i] * (v[ia] - v[ib]);
-        ef[ns + i] = f;
-        F[ia] -= f;
-        F[ib] += f;
-    }
-    int nstuck = 0;
-    for (int i = 0; i < S->nc; i++) {
-        const dyn_contact *c = &S->c[i];
-        double N = c->preload;
-        for (int k = 0; k < c->nterm; k++)
-            N += c->tsign[k] * ef[c->term[k]];
-        S->N[i] = N;
-        S->lambda[i] = 0;
-        if (mode[i] == SQ_DYN_SLIP) {
-            const double vr = c->speed + v[c->c] - v[c->s];
-            const double ff = dyn_mu(c, vr) * (N > 0 ? N : 0) * dir[i];
-            F[c->s] += ff;
-            F[c->c] -= ff;
-        } else if (mode[i] == SQ_DYN_STICK) {
-            S->stuck[nstuck++] = i;
-        }
-    }
-    for (int i = 0; i < n; i++)
-        a[i] = F[i] * S->invm[i];
-    a[n] = 0;
-    if (nstuck == 0)
-        return 0;
+    const int n = S->n;
     const double *im = S->invm;
     if (nstuck == 1) {
         /* one constraint: lambda (1/m_s + 1/m_c) = a_c - a_s */

@@ -1,0 +1,156 @@
+/* dyn_bench.c: fixed-step RK4 on the thesis's four-dof model (with transverse ground
+ * springs) three ways: squeal's generic file-declared model, GSL odeiv2's rk4 stepper on a
+ * hand-written right-hand side, and a plain hand-written RK4 loop; then a 100 x 100
+ * stability sweep on 1 and 2 threads.  Usage: dyn_bench MODEL.ini [steps] */
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "squeal/sq_config.h"
+#include "squeal/sq_dyn.h"
+
+typedef struct {
+    double k1, k2, kT, kT3, ky1, ky2, c1, c2, cT, cy1, cy2, Ns, v0, mus, beta;
+} par;
+
+/* y = x1 y1 x2 y2 x1' y1' x2' y2' */
+static inline void rhs4(const par *p, const double *y, double *f)
+{
+    double d = y[1] - y[3], dv = y[5] - y[7];
+    double ft = p->kT * d + p->kT3 * d * d * d + p->cT * dv;
+    double N = p->Ns + p->kT * d + p->cT * dv;
+    double vr = p->v0 + y[6] - y[4];
+    double ff = (p->mus - p->beta * vr) * (N > 0 ? N : 0) * (vr > 0 ? 1 : -1);
+    f[0] = y[4];
+    f[1] = y[5];
+    f[2] = y[6];
+    f[3] = y[7];
+    f[4] = -p->k1 * y[0] - p->c1 * y[4] + ff;
+    f[5] = p->Ns - ft - p->ky1 * y[1] - p->cy1 * y[5];
+    f[6] = -p->k2 * y[2] - p->c2 * y[6] - ff;
+    f[7] = ft - p->ky2 * y[3] - p->cy2 * y[7];
+}
+
+static int gsl_rhs(double t, const double *y, double *f, void *user)
+{
+    (void)t;
+    rhs4(user, y, f);
+    return GSL_SUCCESS;
+}
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        fprintf(stderr, "usage: dyn_bench MODEL.ini [steps]\n");
+        return 2;
+    }
+    size_t steps = argc > 2 ? (size_t)atol(argv[2]) : 2000000;
+    sq_ctx *ctx = sq_ctx_create();
+    sq_config *cfg = NULL;
+    sq_dyn_model *m = NULL;
+    if (sq_config_load(ctx, argv[1], &cfg) != SQ_OK || sq_dyn_load(ctx, cfg, &m) != SQ_OK ||
+        sq_config_finish(ctx, cfg) != SQ_OK || m->ndof != 4) {
+        fprintf(stderr, "%s\n", sq_ctx_last_error(ctx));
+        return 2;
+    }
+    /* the same parameters, by name, for the hand-written right-hand side */
+    double *f;
+#define P(path) (sq_dyn_param(ctx, m, path, &f) == SQ_OK ? *f : NAN)
+    par p = {P("spring k1.stiffness"), P("spring k2.stiffness"), P("spring kT.stiffness"),
+             P("spring kT_cubic.cubic"), P("spring ky1.stiffness"), P("spring ky2.stiffness"),
+             P("damper c1.damping"), P("damper c2.damping"), P("damper cT.damping"),
+             P("damper cy1.damping"), P("damper cy2.damping"), P("force N_static.value"),
+             P("friction pad_disc.speed"), P("friction pad_disc.mu_s"),
+             P("friction pad_disc.beta")};
+    const double h = 0.01;
+    double y0[8] = {0.01, 0, 0, 0, 0, 0, 0, 0};
+
+    /* squeal */
+    double x[4] = {y0[0], y0[1], y0[2], y0[3]}, v[4] = {0};
+    double t0 = now();
+    if (sq_dyn_rk4_run(ctx, m, x, v, h, steps) != SQ_OK) {
+        fprintf(stderr, "%s\n", sq_ctx_last_error(ctx));
+        return 1;
+    }
+    double ts = now() - t0;
+
+    /* GSL odeiv2 rk4 stepper */
+    gsl_odeiv2_system sys = {gsl_rhs, NULL, 8, &p};
+    gsl_odeiv2_step *st = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk4, 8);
+    double yg[8], err[8], t = 0;
+    memcpy(yg, y0, sizeof yg);
+    t0 = now();
+    for (size_t k = 0; k < steps; k++, t += h)
+        gsl_odeiv2_step_apply(st, t, h, yg, err, NULL, NULL, &sys);
+    double tg = now() - t0;
+    gsl_odeiv2_step_free(st);
+
+    /* plain loop */
+    double y[8], k1[8], k2[8], k3[8], k4[8], tmp[8];
+    memcpy(y, y0, sizeof y);
+    t0 = now();
+    for (size_t k = 0; k < steps; k++) {
+        rhs4(&p, y, k1);
+        for (int i = 0; i < 8; i++)
+            tmp[i] = y[i] + 0.5 * h * k1[i];
+        rhs4(&p, tmp, k2);
+        for (int i = 0; i < 8; i++)
+            tmp[i] = y[i] + 0.5 * h * k2[i];
+        rhs4(&p, tmp, k3);
+        for (int i = 0; i < 8; i++)
+            tmp[i] = y[i] + h * k3[i];
+        rhs4(&p, tmp, k4);
+        for (int i = 0; i < 8; i++)
+            y[i] += h / 6 * (k1[i] + 2 * (k2[i] + k3[i]) + k4[i]);
+    }
+    double tp = now() - t0;
+
+    double dg = 0, dp = 0;
+    for (int i = 0; i < 4; i++) {
+        dg = fmax(dg, fabs(x[i] - yg[i]));
+        dp = fmax(dp, fabs(yg[i] - y[i]));
+    }
+    printf("RK4, %zu steps of %g s (%g s simulated)\n", steps, h, steps * h);
+    printf("  squeal generic model  %10.3e steps/s\n", steps / ts);
+    printf("  GSL odeiv2 rk4        %10.3e steps/s\n", steps / tg);
+    printf("  plain C loop          %10.3e steps/s\n", steps / tp);
+    printf("  squeal / GSL = %.2f   squeal / plain = %.2f\n", tg / ts, tp / ts);
+    printf("  final state: |squeal - GSL| = %.2e m, |GSL - plain| = %.2e m\n", dg, dp);
+
+    /* 100 x 100 stability sweep */
+    sq_dyn_sweep_spec spec = {0};
+    sq_dyn_axis_parse(ctx, "friction pad_disc.beta=0:0.5:100", &spec.axis[0]);
+    sq_dyn_axis_parse(ctx, "damper c1.damping=0.01:0.5:100", &spec.axis[1]);
+    spec.naxis = 2;
+    double wall[2];
+    for (int th = 1; th <= 2; th++) {
+        sq_dyn_sweep_result *r = NULL;
+        sq_ctx_set_threads(ctx, th);
+        t0 = now();
+        if (sq_dyn_sweep(ctx, m, &spec, &r) != SQ_OK) {
+            fprintf(stderr, "%s\n", sq_ctx_last_error(ctx));
+            return 1;
+        }
+        wall[th - 1] = now() - t0;
+        sq_dyn_sweep_free(r);
+    }
+    printf("100 x 100 stability sweep: %.3f s on 1 thread, %.3f s on 2 (speed-up %.2f)\n",
+           wall[0], wall[1], wall[0] / wall[1]);
+    sq_dyn_axis_clear(&spec.axis[0]);
+    sq_dyn_axis_clear(&spec.axis[1]);
+    sq_dyn_model_free(m);
+    sq_config_free(cfg);
+    sq_ctx_free(ctx);
+    return 0;
+}
