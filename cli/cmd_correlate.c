@@ -12,24 +12,28 @@
 
 #define MAXA 8
 
-static const char *doubt_text(int d)
+/* "MAC<0.8,ambiguous,dev>10%": the doubt flags of a pair, comma-separated. */
+static void doubt_text(int d, const sq_ema_correlate_options *o, char *buf, size_t size)
 {
-    if (d & SQ_EMA_DOUBT_UNPAIRED)
-        return "unpaired";
-    if ((d & SQ_EMA_DOUBT_MAC) && (d & SQ_EMA_DOUBT_AMBIGUOUS))
-        return "MAC<0.8,ambiguous";
+    buf[0] = '\0';
+    if (d & SQ_EMA_DOUBT_UNPAIRED) {
+        snprintf(buf, size, "unpaired");
+        return;
+    }
+    size_t l = 0;
     if (d & SQ_EMA_DOUBT_MAC)
-        return "MAC<0.8";
-    if (d & SQ_EMA_DOUBT_AMBIGUOUS)
-        return "ambiguous";
-    return "";
+        l += (size_t)snprintf(buf + l, size - l, "MAC<%g", o->mac_min);
+    if ((d & SQ_EMA_DOUBT_AMBIGUOUS) && l < size)
+        l += (size_t)snprintf(buf + l, size - l, "%sambiguous", l ? "," : "");
+    if ((d & SQ_EMA_DOUBT_DEVIATION) && l < size)
+        snprintf(buf + l, size - l, "%sdev>%g%%", l ? "," : "", o->max_deviation_pct);
 }
 
 static int write_outputs(sq_cli *cli, const sq_ema_mode_set *an, const sq_ema_correlation *c,
                          size_t na, const sq_ema_mode_set *test)
 {
     sq_ctx *ctx = cli->ctx;
-    size_t nt = test->n, ncol = 2 + 3 * na;
+    size_t nt = test->n, ncol = 2 + 4 * na;
     double *d = calloc(nt * ncol + 1, sizeof *d);
     char **hdr = calloc(ncol, sizeof *hdr);
     sq_status st = (!d || !hdr) ? SQ_ERR_NOMEM : SQ_OK;
@@ -38,12 +42,12 @@ static int write_outputs(sq_cli *cli, const sq_ema_mode_set *an, const sq_ema_co
         hdr[1] = strdup("test_frequency_hz");
     }
     for (size_t a = 0; !st && a < na; a++) {
-        static const char *const part[] = {"frequency_hz", "deviation_percent", "mac"};
-        for (int j = 0; j < 3; j++) {
+        static const char *const part[] = {"frequency_hz", "deviation_percent", "mac", "doubt"};
+        for (int j = 0; j < 4; j++) {
             size_t len = strlen(an[a].method) + 24;
-            hdr[2 + 3 * a + (size_t)j] = malloc(len);
-            if (hdr[2 + 3 * a + (size_t)j])
-                snprintf(hdr[2 + 3 * a + (size_t)j], len, "%s_%s", an[a].method, part[j]);
+            hdr[2 + 4 * a + (size_t)j] = malloc(len);
+            if (hdr[2 + 4 * a + (size_t)j])
+                snprintf(hdr[2 + 4 * a + (size_t)j], len, "%s_%s", an[a].method, part[j]);
         }
     }
     for (size_t j = 0; !st && j < ncol; j++)
@@ -55,15 +59,17 @@ static int write_outputs(sq_cli *cli, const sq_ema_mode_set *an, const sq_ema_co
         row[1] = test->modes[t].freq_hz;
         for (size_t a = 0; a < na; a++) {
             const sq_ema_pair *p = &c[a].pairs[t];
-            row[2 + 3 * a] = p->analysis < an[a].n ? an[a].modes[p->analysis].freq_hz : NAN;
-            row[3 + 3 * a] = p->deviation_pct;
-            row[4 + 3 * a] = p->mac;
+            row[2 + 4 * a] = p->analysis < an[a].n ? an[a].modes[p->analysis].freq_hz : NAN;
+            row[3 + 4 * a] = p->deviation_pct;
+            row[4 + 4 * a] = p->mac;
+            row[5 + 4 * a] = p->doubt;
         }
     }
     char *path = st ? NULL : sq_cli_out_path(cli, "correlation.csv");
     if (!st) {
         sq_table tb = {nt, ncol, (const char *const *)hdr, d};
-        st = path ? sq_csv_write(ctx, path, &tb, "deviation_percent = 100 (f_analysis - f_test) / f_test")
+        st = path ? sq_csv_write(ctx, path, &tb, "deviation_percent = 100 (f_analysis - f_test) / f_test; "
+                                  "doubt: sum of 1 MAC low, 2 ambiguous, 4 unpaired, 8 deviation above the limit")
                   : SQ_ERR_IO;
     }
     free(path);
@@ -105,11 +111,14 @@ static int write_outputs(sq_cli *cli, const sq_ema_mode_set *an, const sq_ema_co
 }
 
 static int report(sq_cli *cli, const sq_ema_mode_set *an, const sq_ema_correlation *c, size_t na,
-                  const sq_ema_mode_set *test)
+                  const sq_ema_mode_set *test, const sq_ema_correlate_options *co)
 {
     size_t nt = test->n;
+    char dt[64];
     if (cli->json) {
         cJSON *doc = cJSON_CreateObject();
+        sq_cli_json_number(doc, "mac_min", co->mac_min);
+        sq_cli_json_number(doc, "max_deviation_percent", co->max_deviation_pct);
         cJSON *arr = cJSON_AddArrayToObject(doc, "analyses");
         for (size_t a = 0; a < na; a++) {
             cJSON *o = cJSON_CreateObject();
@@ -136,7 +145,8 @@ static int report(sq_cli *cli, const sq_ema_mode_set *an, const sq_ema_correlati
                 }
                 sq_cli_json_number(q, "deviation_percent", p->deviation_pct);
                 sq_cli_json_number(q, "mac", p->mac);
-                cJSON_AddStringToObject(q, "doubt", doubt_text(p->doubt));
+                doubt_text(p->doubt, co, dt, sizeof dt);
+                cJSON_AddStringToObject(q, "doubt", dt);
                 cJSON_AddItemToArray(pairs, q);
             }
             sq_cli_json_number(o, "rms_deviation_percent", np ? sqrt(rms / (double)np) : NAN);
@@ -157,7 +167,7 @@ static int report(sq_cli *cli, const sq_ema_mode_set *an, const sq_ema_correlati
     printf("  doubt\n");
     for (size_t t = 0; t < nt; t++) {
         printf("%4zu %10.1f", t + 1, test->modes[t].freq_hz);
-        char doubts[128] = "";
+        char doubts[256] = "";
         for (size_t a = 0; a < na; a++) {
             const sq_ema_pair *p = &c[a].pairs[t];
             if (p->analysis >= an[a].n) {
@@ -175,20 +185,25 @@ static int report(sq_cli *cli, const sq_ema_mode_set *an, const sq_ema_correlati
             }
             if (p->doubt) {
                 size_t l = strlen(doubts);
-                snprintf(doubts + l, sizeof doubts - l, "%s%s:%s", l ? " " : "", an[a].method,
-                         doubt_text(p->doubt));
+                doubt_text(p->doubt, co, dt, sizeof dt);
+                snprintf(doubts + l, sizeof doubts - l, "%s%s:%s", l ? " " : "", an[a].method, dt);
             }
         }
         printf("  %s\n", doubts);
     }
-    printf("\ndoubt: MAC<0.8; ambiguous = a runner-up is nearly as good (MAC within 0.1, or\n"
-           "frequency deviation within twice the paired one and below 5 %%)\n");
+    printf("\ndoubt: MAC<%g; ambiguous = a runner-up is nearly as good (MAC within 0.1, or\n"
+           "frequency deviation within twice the paired one and below 5 %%); dev>%g%% = the\n"
+           "frequencies differ by more than --max-deviation\n", co->mac_min, co->max_deviation_pct);
     return 0;
 }
 
 static int run(sq_cli *cli)
 {
     size_t na = (size_t)cli->nargs - 1;
+    sq_ema_correlate_options co;
+    sq_ema_correlate_defaults(&co);
+    if (sq_cli_opt_real(cli, "max-deviation", 0, 1e6, &co.max_deviation_pct) < 0)
+        return 2;
     sq_ema_mode_set an[MAXA], test;
     sq_ema_correlation c[MAXA];
     memset(an, 0, sizeof an);
@@ -198,12 +213,12 @@ static int run(sq_cli *cli)
     for (size_t a = 0; !st && a < na; a++)
         st = sq_ema_modes_read(cli->ctx, cli->args[a], &an[a]);
     for (size_t a = 0; !st && a < na; a++)
-        st = sq_ema_correlate(cli->ctx, &an[a], &test, &c[a]);
+        st = sq_ema_correlate(cli->ctx, &an[a], &test, &co, &c[a]);
     int code = sq_cli_fail(cli, st);
     if (!code && cli->out_dir)
         code = write_outputs(cli, an, c, na, &test);
     if (!code)
-        code = report(cli, an, c, na, &test);
+        code = report(cli, an, c, na, &test, &co);
     for (size_t a = 0; a < na; a++) {
         sq_ema_mode_set_free(&an[a]);
         sq_ema_correlation_free(&c[a]);
@@ -212,18 +227,23 @@ static int run(sq_cli *cli)
     return code;
 }
 
-static const sq_cli_option options[] = {{NULL, 0, 0, NULL}};
+static const sq_cli_option options[] = {
+    {"max-deviation", 1, 0, "pairs whose frequencies differ by more than this, in %, are doubtful "
+                            "(default 10; 0: no check)"},
+    {NULL, 0, 0, NULL},
+};
 
 const sq_cli_command sq_cmd_correlate = {
     "correlate",
     "test/analysis correlation: paired modes, % deviation table, MAC matrix",
-    "ANALYSIS.json [ANALYSIS2.json ...] TEST.json|TEST.csv [--json] [--out DIR]",
+    "ANALYSIS.json [ANALYSIS2.json ...] TEST.json|TEST.csv [--max-deviation PERCENT] [--json] [--out DIR]",
     "Each ANALYSIS is the --json output of 'squeal modes' (analytic, fd, fe) or of\n"
     "'squeal ema'; TEST is such a JSON or a CSV with frequency_hz[,nodal_diameters,\n"
     "nodal_circles].  Modes pair one to one by MAC when both sides have shapes at >= 3 common\n"
     "DOFs, else by nearest frequency (within the same nodal labels when both have them; a\n"
-    "repeated root of multiplicity 2 may pair twice).  --out writes correlation.csv and, for\n"
-    "MAC pairing, mac_METHOD.csv and mac_METHOD.png.",
+    "repeated root of multiplicity 2 may pair twice).  Doubtful pairs: MAC < 0.8, an ambiguous\n"
+    "runner-up, or a frequency deviation above --max-deviation.  --out writes correlation.csv\n"
+    "and, for MAC pairing, mac_METHOD.csv and mac_METHOD.png.",
     options,
     2,
     MAXA + 1,

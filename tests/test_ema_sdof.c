@@ -46,12 +46,23 @@ int main(void)
                              {1990, -1, -1, 1, 0, NULL, NULL, NULL}};
     sq_ema_mode_set an = {"analytic", 3, am}, te = {"test", 3, tm};
     sq_ema_correlation c;
-    SQ_CHECK_STATUS(sq_ema_correlate(ctx, &an, &te, &c), SQ_OK, ctx);
+    SQ_CHECK_STATUS(sq_ema_correlate(ctx, &an, &te, NULL, &c), SQ_OK, ctx);
     SQ_CHECK(c.pairing == SQ_EMA_PAIR_FREQ, "no shapes: frequency pairing");
     SQ_CHECK(c.pairs[0].analysis == 1 && c.pairs[1].analysis == 1 && c.pairs[2].analysis == 2,
              "labels respected, doublet paired twice");
     SQ_CHECK_REL(c.pairs[0].deviation_pct, 100.0 * (1050.0 - 1010.0) / 1010.0, 1e-12,
                  "deviation 100 (f_a - f_t) / f_t");
+    SQ_CHECK(!(c.pairs[0].doubt & SQ_EMA_DOUBT_DEVIATION), "3.96 % is within the default 10 %");
+    sq_ema_correlation_free(&c);
+    /* --max-deviation 2: only the 3.96 % pair (1050 against 1010) is doubtful; 0.94 % and
+     * 0.50 % are not. */
+    sq_ema_correlate_options co;
+    sq_ema_correlate_defaults(&co);
+    co.max_deviation_pct = 2.0;
+    SQ_CHECK_STATUS(sq_ema_correlate(ctx, &an, &te, &co, &c), SQ_OK, ctx);
+    SQ_CHECK((c.pairs[0].doubt & SQ_EMA_DOUBT_DEVIATION) && !(c.pairs[1].doubt & SQ_EMA_DOUBT_DEVIATION) &&
+                 !(c.pairs[2].doubt & SQ_EMA_DOUBT_DEVIATION),
+             "deviation above the limit flagged, below not");
     sq_ema_correlation_free(&c);
 
     /* Pairing by MAC: analysis shapes are the test shapes in another order, with frequencies
@@ -64,7 +75,15 @@ int main(void)
         a2[i] = (sq_ema_mode_ref){100.0 * (i + 1) + 60, -1, -1, 1, 4, nodes, dirs, s[(i + 1) % 3]};
     }
     sq_ema_mode_set an2 = {"fe", 3, a2}, te2 = {"test", 3, t2};
-    SQ_CHECK_STATUS(sq_ema_correlate(ctx, &an2, &te2, &c), SQ_OK, ctx);
+    /* Paired by shape, test mode t (100 (t + 1) Hz) takes analysis mode (t + 2) % 3: 360, 160,
+     * 260 Hz, deviations +260, -20, -13.3 %: above the default 10 % (doubtful), below a 300 %
+     * limit (clear). */
+    SQ_CHECK_STATUS(sq_ema_correlate(ctx, &an2, &te2, NULL, &c), SQ_OK, ctx);
+    for (int t = 0; t < 3; t++)
+        SQ_CHECK(c.pairs[t].doubt == SQ_EMA_DOUBT_DEVIATION, "MAC 1 but 13..260 % off: doubtful");
+    sq_ema_correlation_free(&c);
+    co.max_deviation_pct = 300.0;
+    SQ_CHECK_STATUS(sq_ema_correlate(ctx, &an2, &te2, &co, &c), SQ_OK, ctx);
     SQ_CHECK(c.pairing == SQ_EMA_PAIR_MAC && c.ncommon == 4, "MAC pairing on 4 common DOFs");
     for (int t = 0; t < 3; t++) {
         SQ_CHECK(c.pairs[t].analysis == (size_t)((t + 2) % 3), "paired by shape");

@@ -306,9 +306,17 @@ void sq_ema_mode_set_free(sq_ema_mode_set *set);
 typedef enum { SQ_EMA_PAIR_MAC = 0, SQ_EMA_PAIR_FREQ = 1 } sq_ema_pairing;
 
 /* Doubt flags of a pair. */
-enum { SQ_EMA_DOUBT_MAC = 1,       /* MAC below 0.8 */
+enum { SQ_EMA_DOUBT_MAC = 1,       /* MAC below mac_min */
        SQ_EMA_DOUBT_AMBIGUOUS = 2, /* a runner-up candidate is nearly as good */
-       SQ_EMA_DOUBT_UNPAIRED = 4 }; /* no analysis mode left for this test mode */
+       SQ_EMA_DOUBT_UNPAIRED = 4,  /* no analysis mode left for this test mode */
+       SQ_EMA_DOUBT_DEVIATION = 8 }; /* |frequency deviation| above max_deviation_pct */
+
+typedef struct {
+    double mac_min;           /* pairs with a lower MAC are doubtful (0.8) */
+    double max_deviation_pct; /* pairs deviating more, in %, are doubtful (10); <= 0: no check */
+} sq_ema_correlate_options;
+
+void sq_ema_correlate_defaults(sq_ema_correlate_options *opt);
 
 typedef struct {
     size_t test, analysis; /* indices */
@@ -327,9 +335,10 @@ typedef struct {
 
 /* Pair every test mode with one analysis mode (one-to-one): by MAC when both sets have
  * shapes with at least 3 common DOFs, else by the nearest frequency among modes of the
- * same nodal labels (when both have labels). */
+ * same nodal labels (when both have labels).  opt NULL: the defaults. */
 sq_status sq_ema_correlate(sq_ctx *ctx, const sq_ema_mode_set *analysis,
-                           const sq_ema_mode_set *test, sq_ema_correlation *out);
+                           const sq_ema_mode_set *test, const sq_ema_correlate_options *opt,
+                           sq_ema_correlation *out);
 void sq_ema_correlation_free(sq_ema_correlation *c);
 
 /* ---------------------------------------------------------------- plots */

@@ -238,9 +238,21 @@ static int by_cost(const void *x, const void *y)
     return (p->cost > q->cost) - (p->cost < q->cost);
 }
 
-sq_status sq_ema_correlate(sq_ctx *ctx, const sq_ema_mode_set *analysis,
-                           const sq_ema_mode_set *test, sq_ema_correlation *out)
+void sq_ema_correlate_defaults(sq_ema_correlate_options *opt)
 {
+    opt->mac_min = 0.8;
+    opt->max_deviation_pct = 10.0;
+}
+
+sq_status sq_ema_correlate(sq_ctx *ctx, const sq_ema_mode_set *analysis,
+                           const sq_ema_mode_set *test, const sq_ema_correlate_options *opt,
+                           sq_ema_correlation *out)
+{
+    sq_ema_correlate_options def;
+    if (!opt) {
+        sq_ema_correlate_defaults(&def);
+        opt = &def;
+    }
     memset(out, 0, sizeof *out);
     size_t na = analysis->n, nt = test->n;
     out->nanalysis = na;
@@ -301,6 +313,8 @@ sq_status sq_ema_correlate(sq_ctx *ctx, const sq_ema_mode_set *analysis,
             continue;
         double ft = test->modes[t].freq_hz, fa = analysis->modes[p->analysis].freq_hz;
         p->deviation_pct = 100.0 * (fa - ft) / ft;
+        if (opt->max_deviation_pct > 0 && fabs(p->deviation_pct) > opt->max_deviation_pct)
+            p->doubt |= SQ_EMA_DOUBT_DEVIATION;
         /* Runner-up: the best other candidate for this test mode. */
         double best_other = INFINITY;
         for (size_t i = 0; i < nc; i++)
@@ -308,7 +322,7 @@ sq_status sq_ema_correlate(sq_ctx *ctx, const sq_ema_mode_set *analysis,
                 best_other = cs[i].cost;
         if (out->pairing == SQ_EMA_PAIR_MAC) {
             p->mac = out->mac[p->analysis * nt + t];
-            if (p->mac < 0.8)
+            if (p->mac < opt->mac_min)
                 p->doubt |= SQ_EMA_DOUBT_MAC;
             if (-best_other > p->mac - 0.1)
                 p->doubt |= SQ_EMA_DOUBT_AMBIGUOUS;

@@ -17,6 +17,21 @@ static char *suffixed(const char *prefix, const char *suffix)
     return p;
 }
 
+/* The legend is written from the top right corner down, one row per 5 % of the y range
+ * (src/plot), over whatever lies there.  This is the y (in data units, log10 when log) that
+ * a one-point line series (which draws nothing) must reach so that the y range rises and
+ * the legend's rows lie in an empty band above data spanning lo..hi: with the 5 % padding on
+ * both ends and the range raised to S, the lowest of L rows (plus a row's height) stays above
+ * the data when S (1.05 - 1.1 (0.05 L + 0.07)) >= hi - lo. */
+static double legend_band(double lo, double hi, size_t rows, int log)
+{
+    double room = 1.05 - 1.1 * (0.05 * (double)rows + 0.07);
+    room = room > 0.2 ? room : 0.2;
+    if (log)
+        return pow(10.0, log10(lo) + (log10(hi) - log10(lo)) / room);
+    return lo + (hi - lo) / room;
+}
+
 /* Channel labels "resp 1:+3 / ref 2:+3". */
 static void channel_label(const sq_ema_frf *frf, size_t c, char *buf, size_t size)
 {
@@ -94,7 +109,7 @@ sq_status sq_ema_plot_stab(sq_ctx *ctx, const char *path, const sq_ema_frf *frf,
     /* Four classes: stable in f, d and vector; f and d; f only; not stable. */
     static const char *const label[4] = {"stable f, d, v", "stable f, d", "stable f", "new"};
     static const int color[4] = {3, 9, 8, 15}, symbol[4] = {17, 2, 5, 1};
-    sq_plot_series s[6];
+    sq_plot_series s[7];
     size_t ns = 0, off = 0;
     s[ns++] = (sq_plot_series){frf->freq, sum, nf, "sum |H| (log, scaled)", SQ_PLOT_LINE, 1, 0};
     for (int cls = 0; cls < 4; cls++) {
@@ -115,14 +130,18 @@ sq_status sq_ema_plot_stab(sq_ctx *ctx, const char *path, const sq_ema_frf *frf,
             s[ns++] = (sq_plot_series){px + n0, py + n0, off - n0, label[cls], SQ_PLOT_POINTS,
                                        color[cls], symbol[cls]};
     }
+    double top = omax + (omax - omin) * 0.04; /* the selected modes' row */
     if (stab->nsel) {
         size_t n0 = off;
         for (size_t i = 0; i < stab->nsel; i++) {
             px[off] = stab->sel[i].freq_hz;
-            py[off++] = omax + (omax - omin) * 0.04;
+            py[off++] = top;
         }
-        s[ns++] = (sq_plot_series){px + n0, py + n0, off - n0, "selected", SQ_PLOT_POINTS, 2, 7};
+        s[ns++] = (sq_plot_series){px + n0, py + n0, off - n0, "selected", SQ_PLOT_POINTS, 13, 7};
     }
+    /* An empty band above the selected markers for the legend. */
+    double band_x[1] = {frf->freq[0]}, band_y[1] = {legend_band(omin, top, ns, 0)};
+    s[ns++] = (sq_plot_series){band_x, band_y, 1, NULL, SQ_PLOT_LINE, 0, 0};
     sq_plot_axes ax = {"stabilisation diagram (LSCF)", "frequency (Hz)", "model order", 0, 0, 0, 0};
     sq_status st = sq_plot_xy(ctx, path, &ax, s, ns);
     free(sum);
@@ -136,7 +155,10 @@ sq_status sq_ema_plot_synth(sq_ctx *ctx, const char *path, const sq_ema_frf *frf
 {
     size_t nf = frf->nf, shown = frf->nch < 6 ? frf->nch : 6;
     double *y = sq_calloc(ctx, 2 * shown * nf, sizeof *y);
-    sq_plot_series *s = sq_calloc(ctx, 2 * shown, sizeof *s);
+    sq_plot_series *s = sq_calloc(ctx, 2 * shown + 1, sizeof *s);
+    /* Colour-map-0 colours that read on white (no yellow, no white). */
+    static const int colors[6] = {1, 9, 3, 13, 8, 10};
+    double lo = INFINITY, hi = 0;
     char(*labels)[64] = sq_calloc(ctx, 2 * shown, sizeof *labels);
     if (!y || !s || !labels) {
         free(y);
@@ -146,20 +168,33 @@ sq_status sq_ema_plot_synth(sq_ctx *ctx, const char *path, const sq_ema_frf *frf
     }
     for (size_t c = 0; c < shown; c++) {
         for (size_t k = 0; k < nf; k++) {
-            y[2 * c * nf + k] = fmax(cabs(frf->h[c * nf + k]), 1e-30);
-            y[(2 * c + 1) * nf + k] = fmax(cabs(sq_ema_synth(frf, modal, c, frf->freq[k])), 1e-30);
+            /* 0 Hz: the residual terms are singular there; NAN is left out of the plot. */
+            int dc = !(frf->freq[k] > 0);
+            y[2 * c * nf + k] = dc ? NAN : fmax(cabs(frf->h[c * nf + k]), 1e-30);
+            y[(2 * c + 1) * nf + k] =
+                dc ? NAN : fmax(cabs(sq_ema_synth(frf, modal, c, frf->freq[k])), 1e-30);
+        }
+        for (size_t k = 0; k < 2 * nf; k++) {
+            double v = y[2 * c * nf + k];
+            if (isfinite(v)) {
+                lo = fmin(lo, v);
+                hi = fmax(hi, v);
+            }
         }
         char ch[48];
         channel_label(frf, c, ch, sizeof ch);
         snprintf(labels[2 * c], sizeof labels[0], "measured %s", ch);
         snprintf(labels[2 * c + 1], sizeof labels[0], "synthesised %s", ch);
         s[2 * c] = (sq_plot_series){frf->freq, y + 2 * c * nf, nf, labels[2 * c], SQ_PLOT_LINE,
-                                    (int)(c % 7) + 1, 0};
+                                    colors[c], 0};
         s[2 * c + 1] = (sq_plot_series){frf->freq, y + (2 * c + 1) * nf, nf, labels[2 * c + 1],
-                                        SQ_PLOT_POINTS, (int)(c % 7) + 1, 1};
+                                        SQ_PLOT_POINTS, colors[c], 1};
     }
+    /* An empty band above the curves for the legend. */
+    double band_x[1] = {frf->freq[nf - 1]}, band_y[1] = {hi > lo ? legend_band(lo, hi, 2 * shown, 1) : 1};
+    s[2 * shown] = (sq_plot_series){band_x, band_y, 1, NULL, SQ_PLOT_LINE, 0, 0};
     sq_plot_axes ax = {"measured and synthesised FRFs (LSFD)", "frequency (Hz)", "|H|", 0, 1, 0, 0};
-    sq_status st = sq_plot_xy(ctx, path, &ax, s, 2 * shown);
+    sq_status st = sq_plot_xy(ctx, path, &ax, s, 2 * shown + 1);
     free(y);
     free(s);
     free(labels);

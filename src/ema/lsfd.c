@@ -161,6 +161,8 @@ sq_status sq_ema_lsfd(sq_ctx *ctx, const sq_ema_frf *frf, const sq_ema_pole *pol
     for (size_t c = 0; !st && c < frf->nch; c++) {
         double e = 0, h2 = 0;
         for (size_t k = 0; k < frf->nf; k++) {
+            if (!(frf->freq[k] > 0)) /* the model's residual terms are singular at 0 Hz */
+                continue;
             double complex h = frf->h[c * frf->nf + k];
             double complex d = h - sq_ema_synth(frf, out, c, frf->freq[k]);
             e += creal(d * conj(d));
