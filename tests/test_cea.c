@@ -167,6 +167,7 @@ static void reduced_vs_full(sq_ctx *ctx)
     sq_cea_result red, full;
     SQ_CHECK_STATUS(sq_cea_run(ctx, sys, &opt, &red), SQ_OK, ctx);
     opt.method = SQ_CEA_FULL;
+    opt.full_dense_max = 0; /* Arnoldi, not the dense QZ path */
     opt.modes = 12;
     SQ_CHECK_STATUS(sq_cea_run(ctx, sys, &opt, &full), SQ_OK, ctx);
     for (size_t k = 0; k < red.nsteps && k < full.nsteps; k++) {

@@ -40,6 +40,7 @@ typedef struct {
     int *cells;            /* cell_nodes x ncells node indices */
     int *dof_of;           /* 3 x nnodes: equation of each node's x, y, z DOF, -1 when fixed;
                               NULL means equation = 3 node + component */
+    unsigned char *body;   /* nnodes: 0 disc, 1 inner pad, 2 outer pad (NULL: unknown) */
 } sq_cea_system;
 
 /* A zeroed system with CHOLMOD started (int interface). */
@@ -78,6 +79,9 @@ typedef struct {
     double fmin_hz, fmax_hz;   /* band of reported complex modes, Hz (0, 0 = all) */
     double shift;              /* full: real shift of the Arnoldi iteration, 1/s (default 0:
                                   the complex modes of smallest |s|, i.e. lowest frequency) */
+    size_t full_dense_max;     /* full: DOFs up to which the state pencil is solved densely
+                                  by QZ (LAPACK dggev, every mode) instead of Arnoldi
+                                  (default 500) */
     double mac_min;            /* tracking: a MAC below this starts a new track (default 0.5) */
     double stability_tol;      /* unstable when sigma > stability_tol |s| (default 1e-9) */
     double mu_rtol;            /* bisection of the critical mu, relative (default 1e-6) */

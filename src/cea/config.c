@@ -37,6 +37,9 @@ void sq_cea_config_options(sq_config *cfg, sq_cea_options *opt, double default_m
     sq_config_int(cfg, sec, "mu_count", &count, 0, 51, 2, 1000000);
     opt->mu_count = (size_t)count;
     sq_config_real(cfg, sec, "shift", &opt->shift, SQ_ANY_OR(0, "1/s"));
+    long dense = 0;
+    sq_config_int(cfg, sec, "full_dense_max", &dense, 0, 500, 0, 20000);
+    opt->full_dense_max = (size_t)dense;
     sq_config_real(cfg, sec, "mac_min", &opt->mac_min,
                    (sq_real_spec){0, 0.5, 0, 1, 1, 0, ""});
     sq_config_real(cfg, sec, "stability_tol", &opt->stability_tol,

@@ -474,7 +474,8 @@ static sq_status pad_elements(sq_ctx *ctx, builder *b, const sq_cea_discpad *m,
 
 /* Geometry of the whole model (disc and pads) for mode-shape output. */
 static sq_status geometry(sq_ctx *ctx, sq_cea_system *sys, const sq_fem_mesh *dm,
-                          const int *ddof, const pad_mesh *pads, int npads)
+                          const int *ddof, const pad_mesh *pads, const sq_cea_pad *const *which,
+                          int npads)
 {
     size_t nn = dm->nnodes, nc = dm->nelems, npe = (size_t)dm->nodes_per_elem;
     for (int i = 0; i < npads; i++)
@@ -485,7 +486,8 @@ static sq_status geometry(sq_ctx *ctx, sq_cea_system *sys, const sq_fem_mesh *dm
     sys->coords = sq_calloc(ctx, 3 * nn, sizeof *sys->coords);
     sys->cells = sq_calloc(ctx, npe * nc, sizeof *sys->cells);
     sys->dof_of = sq_calloc(ctx, 3 * nn, sizeof *sys->dof_of);
-    if (!sys->coords || !sys->cells || !sys->dof_of)
+    sys->body = sq_calloc(ctx, nn, 1);
+    if (!sys->coords || !sys->cells || !sys->dof_of || !sys->body)
         return SQ_ERR_NOMEM;
     memcpy(sys->coords, dm->xyz, 3 * dm->nnodes * sizeof(double));
     memcpy(sys->cells, dm->conn, npe * dm->nelems * sizeof(int));
@@ -498,6 +500,7 @@ static sq_status geometry(sq_ctx *ctx, sq_cea_system *sys, const sq_fem_mesh *dm
             sys->cells[npe * c0 + k] = p->conn[k] + (int)n0;
         for (size_t k = 0; k < 3 * p->nnodes; k++)
             sys->dof_of[3 * n0 + k] = (int)(p->base + (long)k);
+        memset(sys->body + n0, which[i]->side > 0 ? 2 : 1, p->nnodes);
         n0 += p->nnodes;
         c0 += p->nelems;
     }
@@ -581,7 +584,7 @@ sq_status sq_cea_discpad_build(sq_ctx *ctx, const sq_cea_discpad *m, sq_cea_syst
         cholmod_sort(sys->F, cc);
         if (sys->C)
             cholmod_sort(sys->C, cc);
-        st = geometry(ctx, sys, &dm, fs.dof, pads, npads);
+        st = geometry(ctx, sys, &dm, fs.dof, pads, which, npads);
     }
     if (st == SQ_OK)
         st = sq_cea_system_check(ctx, sys);

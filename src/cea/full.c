@@ -3,7 +3,7 @@
  * (A - sigma B)^-1 B of the state pencil A = [0 I; -S -D], B = [I 0; 0 M], applied through
  * one UMFPACK LU of the n x n matrix Q = sigma^2 M + sigma D + S (Lehoucq, Sorensen and Yang,
  * ARPACK Users' Guide, SIAM 1998, sec. 3.2; Tisseur and Meerbergen, SIAM Review 43, 2001).
- * Models too small for Arnoldi (2n <= 2 modes + 2) take the dense QZ path (LAPACK dggev). */
+ * Small models (n <= full_dense_max, or 2n <= 2 modes + 2) take the dense QZ path (dggev). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -177,7 +177,7 @@ sq_status sq_cea_full_solve(sq_ctx *ctx, sq_cea_system *sys, double mu,
     out->mu = mu;
     size_t n = sys->n, n2 = 2 * n;
     int nev = (int)(2 * opt->modes);
-    if ((size_t)nev + 2 > n2)
+    if ((size_t)nev + 2 > n2 || n <= opt->full_dense_max)
         return dense_solve(ctx, sys, mu, opt, out);
     int ncv = nev + 20 > 2 * nev + 1 ? nev + 20 : 2 * nev + 1;
     if ((size_t)ncv > n2)
@@ -201,7 +201,7 @@ sq_status sq_cea_full_solve(sq_ctx *ctx, sq_cea_system *sys, double mu,
     iparam[0] = 1;    /* exact shifts */
     iparam[2] = 3000; /* restarts */
     iparam[6] = 1;    /* mode 1: OP x = lambda x with OP applied by us */
-    double tol = 1e-13;
+    double tol = 1e-12;
     while (st == SQ_OK) {
         dnaupd_c(&ido, "I", (int)n2, "LM", nev, tol, resid, ncv, V, (int)n2, iparam, ipntr,
                  workd, workl, lworkl, &info);
@@ -210,7 +210,8 @@ sq_status sq_cea_full_solve(sq_ctx *ctx, sq_cea_system *sys, double mu,
         if (apply(&op, workd + ipntr[0] - 1, workd + ipntr[1] - 1) != UMFPACK_OK)
             st = sq_error(ctx, SQ_ERR_LIBRARY, "cea: UMFPACK solve failed at mu = %g", mu);
     }
-    if (st == SQ_OK && info == 1)
+    /* info 1 (restart limit) with every wanted value converged is a success */
+    if (st == SQ_OK && info == 1 && iparam[4] < nev)
         st = sq_error(ctx, SQ_ERR_NOCONV,
                       "cea: ARPACK dnaupd reached %d restarts at mu = %g with %d of %d "
                       "eigenvalues converged", iparam[2], mu, iparam[4], nev);

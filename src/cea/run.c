@@ -16,6 +16,7 @@ void sq_cea_defaults(sq_cea_options *opt)
     opt->method = SQ_CEA_REDUCED;
     opt->modes = 60;
     opt->shift = 0;
+    opt->full_dense_max = 500;
     opt->mac_min = 0.5;
     opt->stability_tol = 1e-9;
     opt->mu_rtol = 1e-6;

@@ -37,6 +37,7 @@ void sq_cea_system_free(sq_cea_system *sys)
     free(sys->coords);
     free(sys->cells);
     free(sys->dof_of);
+    free(sys->body);
     free(sys);
 }
 
