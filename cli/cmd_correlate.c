@@ -119,6 +119,7 @@ static int report(sq_cli *cli, const sq_ema_mode_set *an, const sq_ema_correlati
         cJSON *doc = cJSON_CreateObject();
         sq_cli_json_number(doc, "mac_min", co->mac_min);
         sq_cli_json_number(doc, "max_deviation_percent", co->max_deviation_pct);
+        cJSON_AddBoolToObject(doc, "in_plane_modes", co->in_plane);
         cJSON *arr = cJSON_AddArrayToObject(doc, "analyses");
         for (size_t a = 0; a < na; a++) {
             cJSON *o = cJSON_CreateObject();
@@ -157,10 +158,17 @@ static int report(sq_cli *cli, const sq_ema_mode_set *an, const sq_ema_correlati
     if (!sq_cli_human(cli))
         return 0;
     printf("Natural frequencies (Hz) and deviation from the test, 100 (f - f_test) / f_test\n");
-    for (size_t a = 0; a < na; a++)
-        printf("  %s: paired by %s%s\n", an[a].method,
+    for (size_t a = 0; a < na; a++) {
+        size_t nin = 0;
+        for (size_t i = 0; i < an[a].n; i++)
+            nin += an[a].modes[i].in_plane;
+        printf("  %s: paired by %s%s", an[a].method,
                c[a].pairing == SQ_EMA_PAIR_MAC ? "MAC" : "nearest frequency",
                c[a].pairing == SQ_EMA_PAIR_MAC ? "" : " (within nodal labels where both have them)");
+        if (nin && !co->in_plane)
+            printf("; its %zu in-plane modes left out (--in-plane keeps them)", nin);
+        printf("\n");
+    }
     printf("\n%4s %10s", "mode", "test_hz");
     for (size_t a = 0; a < na; a++)
         printf(" %10.10s %6s %6s %9s", an[a].method, "nd/nc", "dev_%", "mac");
@@ -204,6 +212,7 @@ static int run(sq_cli *cli)
     sq_ema_correlate_defaults(&co);
     if (sq_cli_opt_real(cli, "max-deviation", 0, 1e6, &co.max_deviation_pct) < 0)
         return 2;
+    co.in_plane = sq_cli_opt(cli, "in-plane") != NULL;
     sq_ema_mode_set an[MAXA], test;
     sq_ema_correlation c[MAXA];
     memset(an, 0, sizeof an);
@@ -230,19 +239,23 @@ static int run(sq_cli *cli)
 static const sq_cli_option options[] = {
     {"max-deviation", 1, 0, "pairs whose frequencies differ by more than this, in %, are doubtful "
                             "(default 10; 0: no check)"},
+    {"in-plane", 0, 0, "pair in-plane analysis modes too (default: out-of-plane only, as a "
+                       "hammer test on the disc face measures)"},
     {NULL, 0, 0, NULL},
 };
 
 const sq_cli_command sq_cmd_correlate = {
     "correlate",
     "test/analysis correlation: paired modes, % deviation table, MAC matrix",
-    "ANALYSIS.json [ANALYSIS2.json ...] TEST.json|TEST.csv [--max-deviation PERCENT] [--json] [--out DIR]",
+    "ANALYSIS.json [ANALYSIS2.json ...] TEST.json|TEST.csv [--max-deviation PERCENT] [--in-plane] [--json] [--out DIR]",
     "Each ANALYSIS is the --json output of 'squeal modes' (analytic, fd, fe) or of\n"
     "'squeal ema'; TEST is such a JSON or a CSV with frequency_hz[,nodal_diameters,\n"
     "nodal_circles].  Modes pair one to one by MAC when both sides have shapes at >= 3 common\n"
     "DOFs, else by nearest frequency (within the same nodal labels when both have them; a\n"
     "repeated root of multiplicity 2 may pair twice).  Doubtful pairs: MAC < 0.8, an ambiguous\n"
-    "runner-up, or a frequency deviation above --max-deviation.  --out writes correlation.csv\n"
+    "runner-up, or a frequency deviation above --max-deviation.  In-plane analysis modes\n"
+    "(family in_plane_*, squeal modes --method fe) are left out unless --in-plane is given\n"
+    "or the test labels in-plane modes itself.  --out writes correlation.csv\n"
     "and, for MAC pairing, mac_METHOD.csv and mac_METHOD.png.",
     options,
     2,

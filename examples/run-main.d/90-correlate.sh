@@ -12,7 +12,9 @@ mkdir -p "$out"
 echo "== squeal correlate: thesis Table 5.1 measured frequencies against the analytic, FD and FE models"
 "$squeal" modes "$ex/thesis-rotor.ini" --json > "$out/analytic.json"
 "$squeal" modes "$ex/fd-converged.ini" --method fd --json > "$out/fd.json"
-"$squeal" modes "$ex/thesis-rotor-fe.ini" --method fe --json --quiet > "$out/fe.json"
+# FE: every mode below 8 kHz (the measured range ends at 7310 Hz), so that both copies of
+# each doublet are listed; its in-plane modes are left out of the pairing by correlate.
+"$squeal" modes "$ex/thesis-rotor-fe.ini" --method fe --fmax 8000 --json --quiet > "$out/fe.json"
 models=("$out/analytic.json" "$out/fd.json" "$out/fe.json")
 "$squeal" correlate "${models[@]}" "$ex/thesis-measured.csv" --json > "$out/correlation.json"
 "$squeal" correlate "${models[@]}" "$ex/thesis-measured.csv" --out "$out"

@@ -289,6 +289,7 @@ typedef struct {
     size_t ndof;
     int *node, *dir;       /* shape DOFs */
     double complex *shape; /* ndof values; NULL when no shape */
+    int in_plane;          /* 1: an in-plane mode ("family": "in_plane_...", squeal modes fe) */
 } sq_ema_mode_ref;
 
 typedef struct {
@@ -298,7 +299,7 @@ typedef struct {
 } sq_ema_mode_set;
 
 /* Read {"method":..., "modes":[{"frequency_hz", "nodal_diameters", "nodal_circles",
- * "multiplicity", "shape": {"nodes", "directions", "real", "imag"}}]} or a CSV with a
+ * "multiplicity", "family", "shape": {"nodes", "directions", "real", "imag"}}]} or a CSV with a
  * frequency_hz column (and optional nodal_diameters, nodal_circles). */
 sq_status sq_ema_modes_read(sq_ctx *ctx, const char *path, sq_ema_mode_set *out);
 void sq_ema_mode_set_free(sq_ema_mode_set *set);
@@ -314,6 +315,9 @@ enum { SQ_EMA_DOUBT_MAC = 1,       /* MAC below mac_min */
 typedef struct {
     double mac_min;           /* pairs with a lower MAC are doubtful (0.8) */
     double max_deviation_pct; /* pairs deviating more, in %, are doubtful (10); <= 0: no check */
+    int in_plane;             /* 0: in-plane analysis modes are left out of the pairing (a
+                                 hammer test on the disc face measures out-of-plane motion),
+                                 unless the test modes are labelled in-plane too; 1: kept (0) */
 } sq_ema_correlate_options;
 
 void sq_ema_correlate_defaults(sq_ema_correlate_options *opt);

@@ -99,6 +99,8 @@ static sq_status read_json(sq_ctx *ctx, const char *path, const char *text, sq_e
         r->nd = json_int(m, "nodal_diameters", -1);
         r->nc = json_int(m, "nodal_circles", -1);
         r->multiplicity = json_int(m, "multiplicity", 1);
+        const cJSON *fam = cJSON_GetObjectItemCaseSensitive(m, "family");
+        r->in_plane = cJSON_IsString(fam) && strncmp(fam->valuestring, "in_plane", 8) == 0;
         if (r->multiplicity < 1)
             r->multiplicity = 1;
         const cJSON *sh = cJSON_GetObjectItemCaseSensitive(m, "shape");
@@ -242,6 +244,15 @@ void sq_ema_correlate_defaults(sq_ema_correlate_options *opt)
 {
     opt->mac_min = 0.8;
     opt->max_deviation_pct = 10.0;
+    opt->in_plane = 0;
+}
+
+static int any_in_plane(const sq_ema_mode_set *s)
+{
+    for (size_t i = 0; i < s->n; i++)
+        if (s->modes[i].in_plane)
+            return 1;
+    return 0;
 }
 
 sq_status sq_ema_correlate(sq_ctx *ctx, const sq_ema_mode_set *analysis,
@@ -287,9 +298,12 @@ sq_status sq_ema_correlate(sq_ctx *ctx, const sq_ema_mode_set *analysis,
         return SQ_ERR_NOMEM;
     }
     size_t nc = 0;
+    int skip_in_plane = !opt->in_plane && !any_in_plane(test);
     for (size_t t = 0; t < nt; t++) {
         out->pairs[t] = (sq_ema_pair){t, SIZE_MAX, NAN, NAN, SQ_EMA_DOUBT_UNPAIRED};
         for (size_t a = 0; a < na; a++) {
+            if (skip_in_plane && analysis->modes[a].in_plane)
+                continue;
             if (out->pairing == SQ_EMA_PAIR_FREQ && !labels_match(&analysis->modes[a], &test->modes[t]))
                 continue;
             double dev = fabs(analysis->modes[a].freq_hz - test->modes[t].freq_hz) /

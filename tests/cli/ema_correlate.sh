@@ -4,7 +4,7 @@
 # prints the Table 5.2-style table; every deviation equals 100 (f_analysis - f_test) / f_test
 # recomputed from the models' JSON and examples/thesis-measured.csv; a pair is flagged
 # dev>LIMIT exactly when |deviation| > LIMIT (default 10 %, and 3 % on request); a negative
-# or non-numeric limit is refused (exit 2).
+# or non-numeric limit is refused (exit 2); in-plane FE modes are paired only with --in-plane.
 source "$SQ_SOURCE_DIR/tests/cli/lib.bash"
 T=$SQ_TEST_TMP
 MEAS="$EX/thesis-measured.csv"
@@ -37,6 +37,8 @@ for a in corr["analyses"]:
         fa = model[p["analysis_mode"] - 1]["frequency_hz"]
         dev = 100 * (fa - ft) / ft
         assert abs(p["deviation_percent"] - dev) < 1e-9, (a["method"], p, dev)
+        fam = model[p["analysis_mode"] - 1].get("family", "out_of_plane")
+        assert corr["in_plane_modes"] or not fam.startswith("in_plane"), (a["method"], ft, fam)
         flagged = "dev>" in p["doubt"]
         assert flagged == (abs(dev) > limit), (a["method"], ft, dev, p["doubt"])
         n += flagged
@@ -51,6 +53,14 @@ printf '%s' "$out" > "$T/corr3.json"
 check 3 "$T/corr3.json" || fail "--max-deviation 3"
 run correlate "$T/correlate/analytic.json" "$MEAS" --max-deviation 3
 expect_out "analytic:dev>3%" "the table names the doubtful pairs"
+# --in-plane: the FE rotor's in-plane modes take part (the 6094.7 Hz in-plane doublet lies
+# nearest the measured 6104 Hz).
+if python3 -c "import json,sys; sys.exit(not any(m.get('family','').startswith('in_plane') for m in json.load(open('$T/correlate/fe.json'))['modes']))"; then
+  run correlate "$T/correlate/fe.json" "$MEAS" --in-plane --json
+  expect_rc 0 "correlate --in-plane"
+  got=$(json_get "sum(d['in_plane_modes'] and p['analysis_mode'] and json.load(open('$T/correlate/fe.json'))['modes'][p['analysis_mode'] - 1].get('family', '').startswith('in_plane') for p in d['analyses'][0]['pairs'])")
+  [ "$got" -ge 1 ] 2>/dev/null || fail "--in-plane: no in-plane FE mode paired ($got)"
+fi
 
 run correlate "$T/correlate/analytic.json" "$MEAS" --max-deviation -1 --out "$T/neg"
 expect_rc 2 "negative --max-deviation"
