@@ -6,6 +6,7 @@
 
 #include "sq_test.h"
 #include "squeal/sq_ema.h"
+#include "squeal/sq_mac.h"
 
 #define NM 3
 #define NCH 5
@@ -68,7 +69,7 @@ static void check_fit(sq_ctx *ctx, int p, double noise)
             double complex truth[NCH];
             for (int c = 0; c < NCH; c++)
                 truth[c] = shape(m, c);
-            double mac = sq_ema_mac(modal.modes[m].shape, truth, NCH);
+            double mac = sq_mac(modal.modes[m].shape, truth, NCH);
             SQ_CHECK(mac > 0.99, "LSFD shape MAC against the true shape > 0.99");
             /* Real modes: MPC = 1 exactly without noise (Pappa 1993). */
             SQ_CHECK(modal.modes[m].mpc > 0.99, "real normal mode has MPC near 1");

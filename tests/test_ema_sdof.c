@@ -5,6 +5,7 @@
 
 #include "sq_test.h"
 #include "squeal/sq_ema.h"
+#include "squeal/sq_mac.h"
 
 int main(void)
 {
@@ -107,8 +108,8 @@ int main(void)
         SQ_CHECK(c.pairs[t].doubt == 0, "clear pair");
     }
     /* MAC of orthogonal vectors 0: (1,1,1,1) . (1,-1,-1,1) = 0. */
-    SQ_CHECK_ABS(c.mac[0 * 3 + 0], sq_ema_mac(s[1], s[0], 4), 1e-15, "matrix entry = sq_ema_mac");
-    SQ_CHECK_ABS(sq_ema_mac(s[0], s[2], 4), 0.0, 1e-15, "orthogonal shapes: MAC 0");
+    SQ_CHECK_ABS(c.mac[0 * 3 + 0], sq_mac(s[1], s[0], 4), 1e-15, "matrix entry = sq_mac");
+    SQ_CHECK_ABS(sq_mac(s[0], s[2], 4), 0.0, 1e-15, "orthogonal shapes: MAC 0");
     sq_ema_correlation_free(&c);
     /* MPC: a real vector 1, a circularly complex one 0 (Pappa 1993). */
     double mpc, mpd;

@@ -260,8 +260,6 @@ sq_status sq_ema_modal_to_uff(sq_ctx *ctx, const sq_ema_frf *frf, const sq_ema_m
 
 /* MPC (eigenvalue form of Pappa's definition) and mean phase deviation of a vector. */
 void sq_ema_mpc(const double complex *v, size_t n, double *mpc, double *mpd_deg);
-/* Modal assurance criterion of two complex vectors. */
-double sq_ema_mac(const double complex *a, const double complex *b, size_t n);
 
 /* ---------------------------------------------------------------- single-mode methods */
 

@@ -45,8 +45,7 @@ sq_status sq_cea_step_finish(sq_ctx *ctx, sq_cea_step *s, const sq_cea_options *
  * steps compare and shapes have a reproducible phase. */
 void sq_cea_normalise(double complex *v, size_t dim);
 
-/* |a^H b|^2 / (|a|^2 |b|^2). */
-double sq_cea_mac(const double complex *a, const double complex *b, size_t dim);
+#include "squeal/sq_mac.h" /* sq_mac: mode tracking by MAC */
 
 /* Give every mode of `cur` a track: the greedy maximum-MAC match to `prev` (a match below
  * opt->mac_min starts a new track, numbered from *ntracks). */

@@ -80,7 +80,7 @@ static long unstable_match(const sq_cea_step *s, const double complex *ref, doub
     for (size_t j = 0; j < s->count; j++) {
         if (!s->modes[j].unstable)
             continue;
-        double m = sq_cea_mac(ref, s->vectors + j * s->dim, s->dim);
+        double m = sq_mac(ref, s->vectors + j * s->dim, s->dim);
         if (m >= best_mac) {
             best_mac = m;
             best = (long)j;

@@ -48,18 +48,6 @@ void sq_cea_normalise(double complex *v, size_t dim)
         v[i] *= rot;
 }
 
-double sq_cea_mac(const double complex *a, const double complex *b, size_t dim)
-{
-    double complex ab = 0;
-    double aa = 0, bb = 0;
-    for (size_t i = 0; i < dim; i++) {
-        ab += conj(a[i]) * b[i];
-        aa += creal(conj(a[i]) * a[i]);
-        bb += creal(conj(b[i]) * b[i]);
-    }
-    return aa > 0 && bb > 0 ? creal(ab * conj(ab)) / (aa * bb) : 0;
-}
-
 typedef struct {
     double f, sigma;
     size_t index;
@@ -142,7 +130,7 @@ void sq_cea_track_step(const sq_cea_step *prev, sq_cea_step *cur, double mac_min
         size_t k = 0;
         for (size_t i = 0; i < np; i++)
             for (size_t j = 0; j < nc; j++)
-                pairs[k++] = (mac_pair){sq_cea_mac(prev->vectors + i * prev->dim,
+                pairs[k++] = (mac_pair){sq_mac(prev->vectors + i * prev->dim,
                                                    cur->vectors + j * cur->dim, cur->dim),
                                         i, j};
         qsort(pairs, k, sizeof *pairs, by_mac_desc);

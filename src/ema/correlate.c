@@ -11,6 +11,7 @@
 
 #include "squeal/sq_io.h"
 #include "ema_impl.h"
+#include "squeal/sq_mac.h"
 
 void sq_ema_mode_set_free(sq_ema_mode_set *set)
 {
@@ -217,7 +218,7 @@ static double pair_mac(const sq_ema_mode_ref *a, const sq_ema_mode_ref *t, size_
         }
     }
     *ncommon = n;
-    return n ? sq_ema_mac(va, vt, n) : 0;
+    return n ? sq_mac(va, vt, n) : 0;
 }
 
 static int labels_match(const sq_ema_mode_ref *a, const sq_ema_mode_ref *t)

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "ema_impl.h"
+#include "squeal/sq_mac.h"
 
 void sq_ema_lscf_defaults(sq_ema_lscf_options *opt)
 {
@@ -31,18 +32,6 @@ void sq_ema_stab_free(sq_ema_stab *stab)
     free(stab->orders);
     free(stab->sel);
     memset(stab, 0, sizeof *stab);
-}
-
-double sq_ema_mac(const double complex *a, const double complex *b, size_t n)
-{
-    double complex ab = 0;
-    double aa = 0, bb = 0;
-    for (size_t i = 0; i < n; i++) {
-        ab += conj(a[i]) * b[i];
-        aa += creal(conj(a[i]) * a[i]);
-        bb += creal(conj(b[i]) * b[i]);
-    }
-    return aa > 0 && bb > 0 ? creal(ab * conj(ab)) / (aa * bb) : 0.0;
 }
 
 /* Toeplitz lags (d = 0..2n of s - r + n) of the reduced normal equations (Guillaume 2003
@@ -279,7 +268,7 @@ sq_status sq_ema_lscf(sq_ctx *ctx, const sq_ema_frf *frf, const sq_ema_lscf_opti
                     c->pole.flags |= SQ_EMA_STAB_FREQ;
                 if (fabs(q->zeta - zeta) <= opt->tol_damp * zeta)
                     c->pole.flags |= SQ_EMA_STAB_DAMP;
-                if (sq_ema_mac(c->vec, cs[best].vec, frf->nch) >= opt->tol_mac)
+                if (sq_mac(c->vec, cs[best].vec, frf->nch) >= opt->tol_mac)
                     c->pole.flags |= SQ_EMA_STAB_VEC;
             }
         }
