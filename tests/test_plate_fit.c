@@ -68,6 +68,24 @@ int main(void)
                  "deviation of the first pair (measured 1 % low) from the fitted plate");
     sq_fit_result_free(&r);
 
+    /* A split doublet: the (2, 0) pair measured as two peaks 1 % apart.  Both pair with the
+     * one double mode, and the fitted thickness is their log-mean (closed form). */
+    truth = rotor;
+    truth.thickness = 0.011;
+    const sq_plate_mode *m20 = &exact.modes[2];
+    SQ_CHECK(m20->nodal_diameters == 2 && m20->multiplicity == 2, "third mode is the (2, 0) doublet");
+    double f20 = sq_disc_frequency_hz(&truth, m20->lambda2);
+    meas[0] = (sq_measured_mode){sq_disc_frequency_hz(&truth, exact.modes[0].lambda2), -1, -1, 2};
+    meas[1] = (sq_measured_mode){f20 / sqrt(1.01), -1, -1, 3};
+    meas[2] = (sq_measured_mode){f20 * sqrt(1.01), -1, -1, 4};
+    meas[3] = (sq_measured_mode){sq_disc_frequency_hz(&truth, exact.modes[3].lambda2), -1, -1, 5};
+    SQ_CHECK_STATUS(sq_plate_fit(ctx, &rotor, SQ_FIT_THICKNESS, meas, 4, "split", &r), SQ_OK, ctx);
+    SQ_CHECK(r.pairs[1].model.nodal_diameters == 2 && r.pairs[2].model.nodal_diameters == 2 &&
+                 r.pairs[3].model.nodal_diameters == 3,
+             "both peaks of a split doublet pair with the double mode");
+    SQ_CHECK_REL(r.fitted_value, 0.011, 1e-12, "log-mean of the split pair is the doublet itself");
+    sq_fit_result_free(&r);
+
     /* Labelled pairs and Young's modulus: E = 1.5e11 Pa exactly recovered. */
     truth = rotor;
     truth.material.youngs_modulus = 1.5e11;

@@ -124,7 +124,8 @@ typedef struct {
 
 /* Minimise sum (ln f_model - ln f_measured)^2 over the parameter.  For a Kirchhoff plate
  * f is proportional to h and to sqrt(E), so the optimum for given pairs is closed-form;
- * without labels the pairing is the order-preserving assignment of least misfit. */
+ * without labels the pairing is the order-preserving assignment of least misfit, in
+ * which a double mode (n > 0) may take two measured peaks (a split doublet). */
 sq_status sq_plate_fit(sq_ctx *ctx, const sq_disc *disc, sq_fit_parameter parameter,
                        const sq_measured_mode *measured, size_t count, const char *source,
                        sq_fit_result *out);

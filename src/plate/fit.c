@@ -156,6 +156,24 @@ static void apply_scale(sq_fit_result *r, const sq_disc *disc, double log_scale)
     }
 }
 
+/* The candidate list of the unlabelled pairing: a double mode (n > 0) appears twice, since
+ * a real rotor's doublet often splits into two measured peaks (sine and cosine). */
+static sq_plate_mode *double_modes_twice(sq_ctx *ctx, const sq_plate_modes *modes, size_t *count)
+{
+    size_t n = 0;
+    for (size_t i = 0; i < modes->count; i++)
+        n += (size_t)modes->modes[i].multiplicity;
+    sq_plate_mode *list = sq_calloc(ctx, n, sizeof *list);
+    if (!list)
+        return NULL;
+    size_t k = 0;
+    for (size_t i = 0; i < modes->count; i++)
+        for (int copy = 0; copy < modes->modes[i].multiplicity; copy++)
+            list[k++] = modes->modes[i];
+    *count = n;
+    return list;
+}
+
 sq_status sq_plate_fit(sq_ctx *ctx, const sq_disc *disc, sq_fit_parameter parameter,
                        const sq_measured_mode *meas, size_t n, const char *source,
                        sq_fit_result *out)
@@ -183,15 +201,15 @@ sq_status sq_plate_fit(sq_ctx *ctx, const sq_disc *disc, sq_fit_parameter parame
     } else if (s == SQ_OK) {
         sq_plate_options opt;
         sq_plate_defaults(&opt);
-        opt.count = 2 * n + 10;
+        opt.count = n + 10;
         sq_plate_modes modes;
         s = sq_plate_modes_exact(ctx, disc, &opt, &modes);
         if (s == SQ_OK) {
-            model = modes.modes;
-            nm = modes.count;
-            modes.modes = NULL;
+            model = double_modes_twice(ctx, &modes, &nm);
             sq_plate_modes_free(&modes);
-            if (nm < n)
+            if (!model)
+                s = SQ_ERR_NOMEM;
+            else if (nm < n)
                 s = sq_error(ctx, SQ_ERR_INPUT, "%s: %zu measured frequencies but only %zu model modes",
                              source, n, nm);
         }
