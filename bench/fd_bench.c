@@ -1,41 +1,77 @@
 /* fd_bench.c: node updates per second of the explicit FD plate scheme (sq_fd_respond, central
  * difference) against the memory-bandwidth bound measured by a copy loop in the same run.
  * A node update streams w^n and w^(n-1) in and w^(n+1) out: 24 bytes at best, so the bound
- * is (copy bandwidth in bytes/s) / 24.  Build and run: bench/fd_bench.sh. */
+ * is (copy bandwidth in bytes/s) / 24.  Build and run: bench/fd_bench.sh.
+ *
+ * The machine is shared, so every rate is given two ways: by the wall clock (the whole run,
+ * and its fastest stretch between two progress reports, as the copy loop takes its best of
+ * 10) and by the CPU time the process was given (process CPU seconds / threads), which other
+ * jobs on the cores do not inflate. */
 #include <math.h>
 #include <omp.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "squeal/sq_fd.h"
 
-static double copy_bandwidth(size_t n, int reps)
+static double cpu_seconds(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* Wall-clock time of each progress report of sq_fd_respond. */
+typedef struct {
+    double last, last_fraction, best; /* best: least seconds per step over one stretch */
+    size_t steps;
+} chunks;
+
+static sq_status on_progress(double fraction, const char *stage, void *user)
+{
+    (void)stage;
+    chunks *c = user;
+    double now = omp_get_wtime(), n = (fraction - c->last_fraction) * (double)c->steps;
+    if (n >= 1 && (c->best == 0 || (now - c->last) / n < c->best))
+        c->best = (now - c->last) / n;
+    c->last = now;
+    c->last_fraction = fraction;
+    return SQ_OK;
+}
+
+/* Copy bandwidth (read + write bytes per second): best of reps by the wall clock, and over
+ * all reps by CPU time per thread. */
+static void copy_bandwidth(size_t n, int reps, double *wall_best, double *cpu_rate)
 {
     double *a = malloc(n * sizeof *a), *b = malloc(n * sizeof *b);
+#pragma omp parallel for schedule(static)
     for (size_t k = 0; k < n; k++)
         a[k] = (double)k, b[k] = 0;
-    double best = 0;
+    double best = 0, c0 = cpu_seconds();
     for (int r = 0; r < reps; r++) {
         double t0 = omp_get_wtime();
 #pragma omp parallel for schedule(static)
         for (size_t k = 0; k < n; k++)
             b[k] = a[k];
         double t = omp_get_wtime() - t0;
-        double bw = 2.0 * (double)n * sizeof(double) / t; /* read + write */
+        double bw = 2.0 * (double)n * sizeof(double) / t;
         if (bw > best)
             best = bw;
         a[r % n] = b[(r + 1) % n]; /* keep the copies alive */
     }
+    double cpu = (cpu_seconds() - c0) / omp_get_max_threads();
+    *wall_best = best;
+    *cpu_rate = 2.0 * (double)n * sizeof(double) * reps / cpu;
     free(a);
     free(b);
-    return best;
 }
 
 int main(int argc, char **argv)
 {
     size_t nr = argc > 1 ? (size_t)atol(argv[1]) : 101, nt = argc > 2 ? (size_t)atol(argv[2]) : 8192;
-    size_t steps = argc > 3 ? (size_t)atol(argv[3]) : 200;
+    size_t steps = argc > 3 ? (size_t)atol(argv[3]) : 400;
     sq_ctx *ctx = sq_ctx_create();
     sq_disc d = {0.045, 0.133, 0.012, SQ_EDGE_CLAMPED, SQ_EDGE_FREE, {1.2e11, 0.211, 7200}};
     sq_fd_grid g = {nr, nt};
@@ -65,21 +101,30 @@ int main(int argc, char **argv)
     pb.transient.duration = (double)steps * pb.transient.time_step;
     l.width = 20 * pb.transient.time_step;
     sq_fd_response r;
-    double t0 = omp_get_wtime();
+    chunks ch = {0, 0, 0, steps};
+    sq_ctx_set_progress(ctx, on_progress, &ch);
+    double c0 = cpu_seconds(), t0 = omp_get_wtime();
+    ch.last = t0;
     sq_status st = sq_fd_respond(ctx, m, &pb, om, &r);
-    double t = omp_get_wtime() - t0;
+    double t = omp_get_wtime() - t0, cpu = (cpu_seconds() - c0) / omp_get_max_threads();
     if (st != SQ_OK) {
         fprintf(stderr, "%s\n", sq_ctx_last_error(ctx));
         return 1;
     }
-    double upd = (double)m->n * (double)r.steps / t;
-    double bw = copy_bandwidth(m->n * 4 > 16000000 ? m->n * 4 : 16000000, 10);
-    double bound = bw / 24.0;
+    double work = (double)m->n * (double)r.steps;
+    double upd = work / t, best = (double)m->n / ch.best, upd_cpu = work / cpu;
+    double bw, bw_cpu;
+    copy_bandwidth(m->n * 4 > 16000000 ? m->n * 4 : 16000000, 10, &bw, &bw_cpu);
     printf("grid %zu x %zu (%zu unknowns, %.1f MB per field), %zu steps, %d threads\n", nr, nt,
            m->n, (double)m->n * 8 / 1e6, r.steps, omp_get_max_threads());
-    printf("explicit scheme: %.3g node updates/s (%.3f s)\n", upd, t);
-    printf("copy loop: %.3g bytes/s -> bound %.3g node updates/s (24 B each)\n", bw, bound);
-    printf("ratio bound / achieved: %.2f\n", bound / upd);
+    printf("explicit scheme, wall: %.3g node updates/s over the run (%.3f s), %.3g in its "
+           "fastest stretch of %zu steps\n", upd, t, best, steps / 100 + 1);
+    printf("explicit scheme, CPU time: %.3g node updates/s (%.3f CPU s per thread)\n", upd_cpu,
+           cpu);
+    printf("copy loop: %.3g bytes/s best of 10 by wall, %.3g by CPU time -> bounds %.3g and "
+           "%.3g node updates/s (24 B each)\n", bw, bw_cpu, bw / 24, bw_cpu / 24);
+    printf("bound / achieved: wall %.2f (fastest stretch; whole run %.2f), CPU time %.2f\n",
+           bw / 24 / best, bw / 24 / upd, bw_cpu / 24 / upd_cpu);
     sq_fd_response_free(&r);
     sq_fd_free(m);
     sq_ctx_free(ctx);

@@ -17,9 +17,20 @@ double sq_fd_symbol(const sq_fd_model *model, int n);
 /* Radial block B_n = sum_p s^p radial[p] (nu x nu, row-major) for the symbol s. */
 void sq_fd_block(const sq_fd_model *model, double s, double *block);
 
-/* One ring of y = A x: yr[j] = (A x)_(i0 + iu, j), j < nt. */
+/* One ring of y = A x: yr[j] = (A x)_(i0 + iu, j), j < nt (fd_kernel.c). */
 void sq_fd_apply_row(const sq_fd_model *m, const double *restrict x, size_t iu,
                      double *restrict yr);
+
+/* Coefficients of the explicit step (1 + a) w+ = 2 w - (1 - a) w- - k D A w (+ k p, added
+ * by the caller at the loaded nodes): a = c dt / (2 rho h), k = dt^2 / (rho h). */
+typedef struct {
+    double one_minus_a; /* 1 - a */
+    double kd;          /* k D */
+    double inv;         /* 1 / (1 + a) */
+} sq_fd_cd;
+/* One step over every unknown: w- is overwritten by w+.  Returns max |w+|, or a non-finite
+ * value when the step overflowed. */
+double sq_fd_cd_step(const sq_fd_model *m, const double *w, double *wold, const sq_fd_cd *k);
 
 /* Sparse LU of alpha I + beta A (UMFPACK), for the static and the Newmark solves. */
 typedef struct sq_fd_lu sq_fd_lu;

@@ -1,5 +1,5 @@
-/* fd_model.c: the polar grid, the discrete plate operator (matrix-free and as CSR), node
- * look-up; the Kronecker structure A = sum_p radial[p] (x) T^p is explained in
+/* fd_model.c: the polar grid, the discrete plate operator (its stencil weights and the CSR
+ * matrix; the matrix-free product is in fd_kernel.c), node look-up; the Kronecker structure A = sum_p radial[p] (x) T^p is explained in
  * docs/theory-fd.md. */
 #include <math.h>
 #include <stdlib.h>
@@ -124,65 +124,6 @@ void sq_fd_free(sq_fd_model *m)
     for (int p = 0; p < 3; p++)
         free(m->radial[p]);
     free(m);
-}
-
-/* Periodic column of j in [-2, nt + 1]; nt >= 3, so one correction is enough. */
-static inline long wrap(long j, long nt)
-{
-    return j < 0 ? j + nt : (j >= nt ? j - nt : j);
-}
-
-void sq_fd_apply_row(const sq_fd_model *m, const double *restrict x, size_t iu,
-                     double *restrict yr)
-{
-    long nu = (long)m->nu, nt = (long)m->nt;
-    const double *w = m->weight + iu * 25;
-    for (long j = 0; j < nt; j++)
-        yr[j] = 0;
-    for (int di = -2; di <= 2; di++) {
-        long ku = (long)iu + di;
-        if (ku < 0 || ku >= nu)
-            continue;
-        const double *restrict c = w + (di + 2) * 5, *restrict xr = x + ku * nt;
-        if (c[0] == 0 && c[1] == 0 && c[2] == 0 && c[3] == 0 && c[4] == 0)
-            continue;
-        /* the periodic wrap only at the first and last two columns */
-        for (long j = 0; j < 2 && j < nt; j++)
-            for (int dj = -2; dj <= 2; dj++)
-                yr[j] += c[dj + 2] * xr[wrap(j + dj, nt)];
-        const double c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3], c4 = c[4];
-        /* interior rings have 1 + 3 + 5 + 3 + 1 taps: skip the zero ones */
-        if (c0 == 0 && c4 == 0 && c1 == 0 && c3 == 0) {
-#pragma omp simd
-            for (long j = 2; j < nt - 2; j++)
-                yr[j] += c2 * xr[j];
-        } else if (c0 == 0 && c4 == 0) {
-#pragma omp simd
-            for (long j = 2; j < nt - 2; j++)
-                yr[j] += c1 * xr[j - 1] + c2 * xr[j] + c3 * xr[j + 1];
-        } else {
-#pragma omp simd
-            for (long j = 2; j < nt - 2; j++)
-                yr[j] += c0 * xr[j - 2] + c1 * xr[j - 1] + c2 * xr[j] + c3 * xr[j + 1] +
-                         c4 * xr[j + 2];
-        }
-        for (long j = nt - 2 > 2 ? nt - 2 : 2; j < nt; j++)
-            for (int dj = -2; dj <= 2; dj++)
-                yr[j] += c[dj + 2] * xr[wrap(j + dj, nt)];
-    }
-}
-
-void sq_fd_apply(const sq_fd_model *m, const double *x, double *y)
-{
-    long nu = (long)m->nu;
-    if (m->n <= 32768) { /* small grids: a parallel region costs more than it saves */
-        for (long iu = 0; iu < nu; iu++)
-            sq_fd_apply_row(m, x, (size_t)iu, y + iu * (long)m->nt);
-        return;
-    }
-#pragma omp parallel for schedule(static)
-    for (long iu = 0; iu < nu; iu++)
-        sq_fd_apply_row(m, x, (size_t)iu, y + iu * (long)m->nt);
 }
 
 sq_status sq_fd_assemble(sq_ctx *ctx, const sq_fd_model *m, sq_fd_csr *out)

@@ -3,7 +3,6 @@
  * average acceleration (beta = 1/4, gamma = 1/2, unconditionally stable); Hughes, The Finite
  * Element Method, 1987, sec. 9.1-9.3. */
 #include <math.h>
-#include <omp.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -139,61 +138,13 @@ static void record(recorder *rc, size_t step, double t, const double *w)
     }
 }
 
-/* Explicit step, fused so that each ring of w is read once and w^(n+1) overwrites w^(n-1):
- * (1 + a) w+ = 2 w - (1 - a) w- + k (p - D A w), a = c dt / 2 rho h, k = dt^2 / rho h.
- * Returns max |w+|, or a non-finite value when the step overflowed. */
-static inline void cd_ring(const sq_fd_model *m, const double *w, double *wold, double a,
-                           double kd, double inv, double *restrict aw, long iu, double *big,
-                           double *sum)
-{
-    long nt = (long)m->nt;
-    sq_fd_apply_row(m, w, (size_t)iu, aw);
-    const double *restrict wr = w + iu * nt;
-    double *restrict wo = wold + iu * nt;
-    double b = *big, s = *sum;
-#pragma omp simd reduction(max : b) reduction(+ : s)
-    for (long j = 0; j < nt; j++) {
-        double v = (2 * wr[j] - (1 - a) * wo[j] - kd * aw[j]) * inv;
-        double av = v < 0 ? -v : v;
-        wo[j] = v;
-        b = av > b ? av : b;
-        s += av; /* NaN and inf survive a sum, not a max of comparisons */
-    }
-    *big = b;
-    *sum = s;
-}
-
-static double cd_step(const sq_fd_model *m, const double *w, double *wold, double a, double k,
-                      double *rowbuf)
-{
-    long nu = (long)m->nu, nt = (long)m->nt;
-    double kd = k * m->rigidity, inv = 1 / (1 + a), big = 0, sum = 0;
-    if (m->n <= 32768) { /* small grids: a parallel region costs more than it saves */
-        for (long iu = 0; iu < nu; iu++)
-            cd_ring(m, w, wold, a, kd, inv, rowbuf, iu, &big, &sum);
-        return isfinite(sum) ? big : sum;
-    }
-#pragma omp parallel reduction(max : big) reduction(+ : sum)
-    {
-        /* one ring of A w per thread, so that it stays in cache (nu >= threads rings exist) */
-        double *aw = rowbuf + (long)omp_get_thread_num() * nt;
-#pragma omp for schedule(static)
-        for (long iu = 0; iu < nu; iu++) {
-            double b = 0, s = 0;
-            cd_ring(m, w, wold, a, kd, inv, aw, iu, &b, &s);
-            big = b > big ? b : big;
-            sum += s;
-        }
-    }
-    return isfinite(sum) ? big : sum;
-}
-
 static sq_status run_cd(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_problem *p, double dt,
                         size_t steps, recorder *rc, double *buf)
 {
     size_t n = m->n;
-    double *w = buf, *wo = buf + n, *pr = buf + 2 * n, *rows = buf + 3 * n; /* 2n + threads x nt */
+    double *w = buf, *wo = buf + n, *pr = buf + 2 * n;
     double rho = m->mass, a = p->transient.damping * dt / (2 * rho), k = dt * dt / rho;
+    const sq_fd_cd coef = {1 - a, k * m->rigidity, 1 / (1 + a)};
     /* start from rest: w^-1 = dt^2 / 2 * p(0) / rho h */
     sq_fd_problem_pressure(m, p, 0.0, pr);
     for (size_t q = 0; q < n; q++) {
@@ -204,7 +155,7 @@ static sq_status run_cd(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_problem *
     double big = 0;
     for (size_t s = 0; s < steps; s++) {
         double t = (double)s * dt;
-        double mx = cd_step(m, w, wo, a, k, rows);
+        double mx = sq_fd_cd_step(m, w, wo, &coef);
         for (size_t l = 0; l < p->nloads; l++) {
             long u = p->loads[l].unknown;
             if (u >= 0)
@@ -307,7 +258,7 @@ sq_status sq_fd_respond(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_problem *
     out->probe = sq_calloc(ctx, out->nsamples * (out->nprobes ? out->nprobes : 1), sizeof(double));
     out->snap_time = sq_calloc(ctx, out->nsnap ? out->nsnap : 1, sizeof(double));
     out->snap = sq_calloc(ctx, (out->nsnap ? out->nsnap : 1) * field, sizeof(double));
-    double *buf = sq_calloc(ctx, 5 * m->n + (size_t)omp_get_max_threads() * m->nt, sizeof(double));
+    double *buf = sq_calloc(ctx, 5 * m->n, sizeof(double));
     if (!out->time || !out->probe || !out->snap_time || !out->snap || !buf)
         st = SQ_ERR_NOMEM;
     else if (p->transient.method == SQ_FD_CENTRAL_DIFFERENCE)
