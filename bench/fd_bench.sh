@@ -14,7 +14,7 @@ if [ -n "$FD_BENCH_CFLAGS" ]; then
   EXTRA="-I$S/src -I$S/src/plate -D_DEFAULT_SOURCE $S/src/plate/fd_*.c"
   OUT="$B/fd_bench_tuned"
 fi
-# shellcheck disable=SC2086 # word splitting of the flag lists is intended
+# shellcheck disable=SC2086,SC2046 # word splitting of the flag and library lists is intended
 cc -std=c11 -O2 $FD_BENCH_CFLAGS -fopenmp -I"$S/include" "$S/bench/fd_bench.c" $EXTRA "$B/libsqueal.a" \
   -o "$OUT" $(pkg-config --libs gsl lapacke openblas fftw3 plplot inih libcjson arpack) \
   -lcholmod -lumfpack -lsuitesparseconfig -lsundials_cvode -lsundials_nvecserial \
