@@ -48,9 +48,9 @@ void sq_cea_normalise(double complex *v, size_t dim);
 #include "squeal/sq_mac.h" /* sq_mac: mode tracking by MAC */
 
 /* Give every mode of `cur` a track: the greedy maximum-MAC match to `prev` (a match below
- * opt->mac_min starts a new track, numbered from *ntracks). */
-void sq_cea_track_step(const sq_cea_step *prev, sq_cea_step *cur, double mac_min,
-                       size_t *ntracks);
+ * mac_min starts a new track, numbered from *ntracks).  SQ_ERR_NOMEM leaves cur untracked. */
+sq_status sq_cea_track_step(sq_ctx *ctx, const sq_cea_step *prev, sq_cea_step *cur,
+                            double mac_min, size_t *ntracks);
 
 void sq_cea_step_free(sq_cea_step *s);
 

@@ -17,22 +17,29 @@ typedef struct {
     double *x;
 } coo;
 
-static int coo_push(coo *c, long i, long j, double x)
+/* Grow one array of the list to nc entries of size bytes (sq_calloc, so the failing-allocator
+ * test reaches it); the old array is kept on failure. */
+static int coo_grow(sq_ctx *ctx, void **a, size_t n, size_t nc, size_t size)
+{
+    void *b = sq_calloc(ctx, nc, size);
+    if (!b)
+        return 0;
+    if (n)
+        memcpy(b, *a, n * size);
+    free(*a);
+    *a = b;
+    return 1;
+}
+
+static int coo_push(sq_ctx *ctx, coo *c, long i, long j, double x)
 {
     if (i < 0 || j < 0 || x == 0)
         return 1; /* a fixed DOF (-1) takes no entry */
     if (c->n == c->cap) {
         size_t nc = c->cap ? 2 * c->cap : 4096;
-        int *ni = realloc(c->i, nc * sizeof *ni);
-        if (ni)
-            c->i = ni;
-        int *nj = realloc(c->j, nc * sizeof *nj);
-        if (nj)
-            c->j = nj;
-        double *nx = realloc(c->x, nc * sizeof *nx);
-        if (nx)
-            c->x = nx;
-        if (!ni || !nj || !nx)
+        if (!coo_grow(ctx, (void **)&c->i, c->n, nc, sizeof *c->i) ||
+            !coo_grow(ctx, (void **)&c->j, c->n, nc, sizeof *c->j) ||
+            !coo_grow(ctx, (void **)&c->x, c->n, nc, sizeof *c->x))
             return 0;
         c->cap = nc;
     }
@@ -277,6 +284,7 @@ static sq_status pad_mesh_build(sq_ctx *ctx, const sq_fem_mesh *dm, const sq_dis
 /* ---- assembly ---------------------------------------------------------------------- */
 
 typedef struct {
+    sq_ctx *ctx;         /* for the lists' allocations */
     coo K, M, C, F;
     const sq_fem_mesh *dm;
     const int *ddof;     /* disc equations (3 per node, -1 fixed) */
@@ -286,7 +294,7 @@ typedef struct {
 
 static void push(builder *b, coo *c, long i, long j, double x)
 {
-    if (!coo_push(c, i, j, x))
+    if (!coo_push(b->ctx, c, i, j, x))
         b->ok = 0;
 }
 
@@ -518,6 +526,7 @@ sq_status sq_cea_discpad_build(sq_ctx *ctx, const sq_cea_discpad *m, sq_cea_syst
     memset(pads, 0, sizeof pads);
     builder b;
     memset(&b, 0, sizeof b);
+    b.ctx = ctx;
     b.ok = 1;
     int npads = 0;
     sq_status st = sq_cea_system_create(ctx, &sys);

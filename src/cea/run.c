@@ -132,11 +132,14 @@ static sq_status grow_tracks(sq_ctx *ctx, sq_cea_result *r, size_t count, size_t
     size_t nc = *cap ? *cap : 16;
     while (nc < count)
         nc *= 2;
-    sq_cea_track *t = realloc(r->tracks, nc * sizeof *t);
+    sq_cea_track *t = sq_calloc(ctx, nc, sizeof *t);
     if (!t)
-        return sq_error(ctx, SQ_ERR_NOMEM, "cea: out of memory for mode tracks");
+        return SQ_ERR_NOMEM;
+    if (*cap)
+        memcpy(t, r->tracks, *cap * sizeof *t);
     for (size_t i = *cap; i < nc; i++)
         t[i] = (sq_cea_track){NAN, NAN, 0, (size_t)-1, 0};
+    free(r->tracks);
     r->tracks = t;
     *cap = nc;
     return SQ_OK;
@@ -212,9 +215,10 @@ sq_status sq_cea_run(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *opt,
         if (st != SQ_OK)
             break;
         r->nsteps = k + 1;
-        sq_cea_track_step(k ? &r->steps[k - 1] : NULL, &r->steps[k], opt->mac_min,
-                          &r->ntracks);
-        st = grow_tracks(ctx, r, r->ntracks, &cap);
+        st = sq_cea_track_step(ctx, k ? &r->steps[k - 1] : NULL, &r->steps[k], opt->mac_min,
+                               &r->ntracks);
+        if (st == SQ_OK)
+            st = grow_tracks(ctx, r, r->ntracks, &cap);
         if (st != SQ_OK)
             break;
         for (size_t j = 0; j < r->steps[k].count; j++) {
@@ -231,7 +235,7 @@ sq_status sq_cea_run(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *opt,
         if (st == SQ_OK)
             st = sq_progress(ctx, (double)(k + 1) / (double)opt->mu_count, "cea: sweep");
     }
-    for (size_t t = 0; t < r->ntracks; t++)
+    for (size_t t = 0; st == SQ_OK && t < r->ntracks; t++)
         if (!isnan(r->tracks[t].critical_mu) &&
             (isnan(r->critical_mu) || r->tracks[t].critical_mu < r->critical_mu)) {
             r->critical_mu = r->tracks[t].critical_mu;

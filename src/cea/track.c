@@ -120,34 +120,45 @@ static int by_mac_desc(const void *pa, const void *pb)
     return a->j < b->j ? -1 : (a->j > b->j);
 }
 
-void sq_cea_track_step(const sq_cea_step *prev, sq_cea_step *cur, double mac_min,
-                       size_t *ntracks)
+sq_status sq_cea_track_step(sq_ctx *ctx, const sq_cea_step *prev, sq_cea_step *cur,
+                            double mac_min, size_t *ntracks)
 {
     size_t np = prev ? prev->count : 0, nc = cur->count;
-    mac_pair *pairs = np && nc ? malloc(np * nc * sizeof *pairs) : NULL;
-    char *used_p = np ? calloc(np, 1) : NULL, *done_c = nc ? calloc(nc, 1) : NULL;
-    if (np && nc && pairs && used_p && done_c) {
-        size_t k = 0;
-        for (size_t i = 0; i < np; i++)
-            for (size_t j = 0; j < nc; j++)
-                pairs[k++] = (mac_pair){sq_mac(prev->vectors + i * prev->dim,
-                                                   cur->vectors + j * cur->dim, cur->dim),
-                                        i, j};
-        qsort(pairs, k, sizeof *pairs, by_mac_desc);
-        /* Greedy assignment: the best remaining pair first.  For well separated MACs
-         * (the usual case between close sweep steps) it equals the optimal assignment. */
-        for (size_t p = 0; p < k && pairs[p].mac >= mac_min; p++) {
-            if (used_p[pairs[p].i] || done_c[pairs[p].j])
-                continue;
-            used_p[pairs[p].i] = 1;
-            done_c[pairs[p].j] = 1;
-            cur->modes[pairs[p].j].track = prev->modes[pairs[p].i].track;
-        }
+    if (np == 0 || nc == 0) {
+        for (size_t j = 0; j < nc; j++)
+            cur->modes[j].track = (*ntracks)++;
+        return SQ_OK;
+    }
+    mac_pair *pairs = sq_calloc(ctx, np * nc, sizeof *pairs);
+    char *used_p = sq_calloc(ctx, np, 1), *done_c = sq_calloc(ctx, nc, 1);
+    if (!pairs || !used_p || !done_c) {
+        /* No silent fallback (every mode a new track would be a wrong answer). */
+        free(pairs);
+        free(used_p);
+        free(done_c);
+        return SQ_ERR_NOMEM;
+    }
+    size_t k = 0;
+    for (size_t i = 0; i < np; i++)
+        for (size_t j = 0; j < nc; j++)
+            pairs[k++] = (mac_pair){sq_mac(prev->vectors + i * prev->dim,
+                                           cur->vectors + j * cur->dim, cur->dim),
+                                    i, j};
+    qsort(pairs, k, sizeof *pairs, by_mac_desc);
+    /* Greedy assignment: the best remaining pair first.  For well separated MACs (the usual
+     * case between close sweep steps) it equals the optimal assignment. */
+    for (size_t p = 0; p < k && pairs[p].mac >= mac_min; p++) {
+        if (used_p[pairs[p].i] || done_c[pairs[p].j])
+            continue;
+        used_p[pairs[p].i] = 1;
+        done_c[pairs[p].j] = 1;
+        cur->modes[pairs[p].j].track = prev->modes[pairs[p].i].track;
     }
     for (size_t j = 0; j < nc; j++)
-        if (!done_c || !done_c[j])
+        if (!done_c[j])
             cur->modes[j].track = (*ntracks)++;
     free(pairs);
     free(used_p);
     free(done_c);
+    return SQ_OK;
 }

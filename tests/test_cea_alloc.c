@@ -1,0 +1,98 @@
+/* test_cea_alloc.c: every error path of the CEA frees what it allocated (DESIGN.md
+ * convention 5, CSparse Tcov style): each sq_calloc in turn is made to fail over the
+ * [matrices] path (the two-DOF example examples/cea-2dof read from its Matrix Market files),
+ * a 3-step friction sweep with tracking and critical-mu bisection, and the CSV tables; only
+ * SQ_OK or SQ_ERR_NOMEM may come back.  ctest also runs it under valgrind (leaks fail). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sq_test.h"
+#include "squeal/sq_cea.h"
+#include "squeal/sq_io.h"
+
+/* One whole analysis as `squeal cea` does it: config, system, options, run, tables. */
+static sq_status analyse(sq_ctx *ctx, const char *text, const char *outdir, double *mu_c)
+{
+    sq_config *cfg = NULL;
+    sq_status st = sq_config_parse_string(ctx, "cea-2dof", text, &cfg);
+    if (st != SQ_OK)
+        return st;
+    sq_cea_system *sys = NULL;
+    double nominal = 0.5;
+    st = sq_cea_config_system(ctx, cfg, &sys, &nominal);
+    sq_cea_options opt;
+    sq_cea_config_options(cfg, &opt, nominal);
+    if (st == SQ_OK)
+        st = sq_config_finish(ctx, cfg);
+    sq_config_free(cfg);
+    *mu_c = NAN;
+    if (st == SQ_OK) {
+        sq_cea_result r;
+        st = sq_cea_run(ctx, sys, &opt, &r);
+        if (st == SQ_OK)
+            st = sq_cea_write_tables(ctx, outdir, &r);
+        if (st == SQ_OK)
+            *mu_c = r.critical_mu;
+        sq_cea_result_free(&r);
+    }
+    sq_cea_system_free(sys);
+    return st;
+}
+
+int main(void)
+{
+    /* The source tree: $SQ_SOURCE_DIR (ctest), else this file's own directory's parent
+     * (the memcheck run has no environment; CMake compiles with absolute paths). */
+    char src[900];
+    const char *env = getenv("SQ_SOURCE_DIR");
+    snprintf(src, sizeof src, "%s", env ? env : __FILE__);
+    if (!env) {
+        char *cut = strstr(src, "/tests/test_cea_alloc.c");
+        if (!cut)
+            SQ_TEST_SKIP("cannot locate the source tree (set SQ_SOURCE_DIR)");
+        *cut = '\0';
+    }
+    char text[4096];
+    /* mu = 0, 0.5, 1: the onset mu_c = 0.4 lies in the first interval and is bisected. */
+    snprintf(text, sizeof text,
+             "[matrices]\nmass = %s/examples/cea-2dof/M.mtx\n"
+             "stiffness = %s/examples/cea-2dof/K.mtx\n"
+             "friction_stiffness = %s/examples/cea-2dof/F.mtx\n"
+             "[cea]\nmu_start = 0\nmu_stop = 1\nmu_count = 3\n",
+             src, src, src);
+    char outdir[] = "/tmp/sq_cea_alloc_XXXXXX";
+    SQ_CHECK(mkdtemp(outdir) != NULL, "temporary directory");
+    sq_ctx *ctx = sq_ctx_create();
+    int nomem = 0, ok = 0;
+    double mu_c = NAN;
+    /* Fail the k-th sq_calloc, k = 0, 1, ..., until the whole analysis succeeds. */
+    for (long k = 0; k < 5000; k++) {
+        sq_ctx_fail_alloc_after(ctx, k);
+        sq_status st = analyse(ctx, text, outdir, &mu_c);
+        SQ_CHECK(st == SQ_OK || st == SQ_ERR_NOMEM, "only success or out of memory");
+        if (st != SQ_OK && st != SQ_ERR_NOMEM)
+            fprintf(stderr, "k = %ld: status %d: %s\n", k, (int)st, sq_ctx_last_error(ctx));
+        nomem += st == SQ_ERR_NOMEM;
+        if (st != SQ_ERR_NOMEM) {
+            ok = st == SQ_OK;
+            break;
+        }
+    }
+    sq_ctx_fail_alloc_after(ctx, -1);
+    printf("%d allocation failures handled before success\n", nomem);
+    SQ_CHECK(nomem > 20 && ok, "allocations failed (sweep and bisection reached) and then succeeded");
+    /* The surviving run still answers: mu_c = ((k11-k22)^2 + 4 k12 k21) / (4 k21 k3) = 0.4
+     * for the example's k11 = 4e6, k22 = 6e6, k12 = k21 = 1e6, k3 = 5e6 (issue 5). */
+    SQ_CHECK_REL(mu_c, 0.4, 1e-6, "two-DOF closed-form critical friction after the failures");
+    const char *names[] = {"cea_modes.csv", "cea_steps.csv", "cea_critical.csv", "cea_basis.csv"};
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+        char path[1200];
+        snprintf(path, sizeof path, "%s/%s", outdir, names[i]);
+        SQ_CHECK(remove(path) == 0, "table written by the successful run");
+    }
+    remove(outdir);
+    sq_ctx_free(ctx);
+    SQ_TEST_DONE();
+}
