@@ -1,7 +1,7 @@
 /* dyn_bench.c: fixed-step RK4 on the thesis's four-dof model (with transverse ground
  * springs) three ways: squeal's generic file-declared model, GSL odeiv2's rk4 stepper on a
  * hand-written right-hand side, and a plain hand-written RK4 loop; then a 100 x 100
- * stability sweep on 1 and 2 threads.  Usage: dyn_bench MODEL.ini [steps] */
+ * stability sweep on 1 and 2 threads.  Usage: dyn_bench MODEL.ini [steps] [rounds] */
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
 #include <math.h>
@@ -42,6 +42,28 @@ static int gsl_rhs(double t, const double *y, double *f, void *user)
     return GSL_SUCCESS;
 }
 
+/* Load average as /proc/loadavg gives it (empty where there is none). */
+static void load_average(char *buf, size_t size)
+{
+    FILE *f = fopen("/proc/loadavg", "r");
+    buf[0] = '\0';
+    if (f) {
+        if (!fgets(buf, (int)size, f))
+            buf[0] = '\0';
+        fclose(f);
+    }
+    if (!buf[0])
+        snprintf(buf, size, "unknown\n");
+}
+
+/* CPU time of this thread: the time it ran, excluding time other jobs had the core. */
+static double cpu_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
 static double now(void)
 {
     struct timespec ts;
@@ -52,10 +74,13 @@ static double now(void)
 int main(int argc, char **argv)
 {
     if (argc < 2) {
-        fprintf(stderr, "usage: dyn_bench MODEL.ini [steps]\n");
+        fprintf(stderr, "usage: dyn_bench MODEL.ini [steps] [rounds]\n");
         return 2;
     }
     size_t steps = argc > 2 ? (size_t)atol(argv[2]) : 2000000;
+    int rounds = argc > 3 ? atoi(argv[3]) : 5;
+    char load[128];
+    load_average(load, sizeof load);
     sq_ctx *ctx = sq_ctx_create();
     sq_config *cfg = NULL;
     sq_dyn_model *m = NULL;
@@ -76,56 +101,74 @@ int main(int argc, char **argv)
     const double h = 0.01;
     double y0[8] = {0.01, 0, 0, 0, 0, 0, 0, 0};
 
-    /* squeal */
-    double x[4] = {y0[0], y0[1], y0[2], y0[3]}, v[4] = {0};
-    double t0 = now();
-    if (sq_dyn_rk4_run(ctx, m, x, v, h, steps) != SQ_OK) {
-        fprintf(stderr, "%s\n", sq_ctx_last_error(ctx));
-        return 1;
-    }
-    double ts = now() - t0;
-
-    /* GSL odeiv2 rk4 stepper */
+    /* The three integrations alternate over several rounds and the best time of each is
+     * kept: on a shared machine the best round is the one least disturbed by other jobs. */
+    double best[3] = {INFINITY, INFINITY, INFINITY}, cpu[3] = {INFINITY, INFINITY, INFINITY};
+    double x[4], v[4], yg[8], y[8];
     gsl_odeiv2_system sys = {gsl_rhs, NULL, 8, &p};
     gsl_odeiv2_step *st = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk4, 8);
-    double yg[8], err[8], t = 0;
-    memcpy(yg, y0, sizeof yg);
-    t0 = now();
-    for (size_t k = 0; k < steps; k++, t += h)
-        gsl_odeiv2_step_apply(st, t, h, yg, err, NULL, NULL, &sys);
-    double tg = now() - t0;
-    gsl_odeiv2_step_free(st);
+    for (int round = 0; round < rounds; round++) {
+        /* squeal */
+        for (int i = 0; i < 4; i++) {
+            x[i] = y0[i];
+            v[i] = 0;
+        }
+        double t0 = now(), c0 = cpu_now();
+        if (sq_dyn_rk4_run(ctx, m, x, v, h, steps) != SQ_OK) {
+            fprintf(stderr, "%s\n", sq_ctx_last_error(ctx));
+            return 1;
+        }
+        best[0] = fmin(best[0], now() - t0);
+        cpu[0] = fmin(cpu[0], cpu_now() - c0);
 
-    /* plain loop */
-    double y[8], k1[8], k2[8], k3[8], k4[8], tmp[8];
-    memcpy(y, y0, sizeof y);
-    t0 = now();
-    for (size_t k = 0; k < steps; k++) {
-        rhs4(&p, y, k1);
-        for (int i = 0; i < 8; i++)
-            tmp[i] = y[i] + 0.5 * h * k1[i];
-        rhs4(&p, tmp, k2);
-        for (int i = 0; i < 8; i++)
-            tmp[i] = y[i] + 0.5 * h * k2[i];
-        rhs4(&p, tmp, k3);
-        for (int i = 0; i < 8; i++)
-            tmp[i] = y[i] + h * k3[i];
-        rhs4(&p, tmp, k4);
-        for (int i = 0; i < 8; i++)
-            y[i] += h / 6 * (k1[i] + 2 * (k2[i] + k3[i]) + k4[i]);
+        /* GSL odeiv2 rk4 stepper */
+        double err[8], t = 0;
+        memcpy(yg, y0, sizeof yg);
+        gsl_odeiv2_step_reset(st);
+        t0 = now();
+        c0 = cpu_now();
+        for (size_t k = 0; k < steps; k++, t += h)
+            gsl_odeiv2_step_apply(st, t, h, yg, err, NULL, NULL, &sys);
+        best[1] = fmin(best[1], now() - t0);
+        cpu[1] = fmin(cpu[1], cpu_now() - c0);
+
+        /* plain loop */
+        double k1[8], k2[8], k3[8], k4[8], tmp[8];
+        memcpy(y, y0, sizeof y);
+        t0 = now();
+        c0 = cpu_now();
+        for (size_t k = 0; k < steps; k++) {
+            rhs4(&p, y, k1);
+            for (int i = 0; i < 8; i++)
+                tmp[i] = y[i] + 0.5 * h * k1[i];
+            rhs4(&p, tmp, k2);
+            for (int i = 0; i < 8; i++)
+                tmp[i] = y[i] + 0.5 * h * k2[i];
+            rhs4(&p, tmp, k3);
+            for (int i = 0; i < 8; i++)
+                tmp[i] = y[i] + h * k3[i];
+            rhs4(&p, tmp, k4);
+            for (int i = 0; i < 8; i++)
+                y[i] += h / 6 * (k1[i] + 2 * (k2[i] + k3[i]) + k4[i]);
+        }
+        best[2] = fmin(best[2], now() - t0);
+        cpu[2] = fmin(cpu[2], cpu_now() - c0);
     }
-    double tp = now() - t0;
+    gsl_odeiv2_step_free(st);
+    const double ts = best[0], tg = best[1], tp = best[2];
 
     double dg = 0, dp = 0;
     for (int i = 0; i < 4; i++) {
         dg = fmax(dg, fabs(x[i] - yg[i]));
         dp = fmax(dp, fabs(yg[i] - y[i]));
     }
-    printf("RK4, %zu steps of %g s (%g s simulated)\n", steps, h, steps * h);
-    printf("  squeal generic model  %10.3e steps/s\n", steps / ts);
-    printf("  GSL odeiv2 rk4        %10.3e steps/s\n", steps / tg);
-    printf("  plain C loop          %10.3e steps/s\n", steps / tp);
-    printf("  squeal / GSL = %.2f   squeal / plain = %.2f\n", tg / ts, tp / ts);
+    printf("RK4, %zu steps of %g s (%g s simulated), best of %d rounds; load average %s",
+           steps, h, steps * h, rounds, load);
+    printf("  squeal generic model  %10.3e steps/s (CPU time: %10.3e)\n", steps / ts, steps / cpu[0]);
+    printf("  GSL odeiv2 rk4        %10.3e steps/s (CPU time: %10.3e)\n", steps / tg, steps / cpu[1]);
+    printf("  plain C loop          %10.3e steps/s (CPU time: %10.3e)\n", steps / tp, steps / cpu[2]);
+    printf("  squeal / GSL = %.2f   squeal / plain = %.2f   (CPU time: %.2f, %.2f)\n", tg / ts,
+           tp / ts, cpu[1] / cpu[0], cpu[2] / cpu[0]);
     printf("  final state: |squeal - GSL| = %.2e m, |GSL - plain| = %.2e m\n", dg, dp);
 
     /* 100 x 100 stability sweep */
@@ -133,20 +176,22 @@ int main(int argc, char **argv)
     sq_dyn_axis_parse(ctx, "friction pad_disc.beta=0:0.5:100", &spec.axis[0]);
     sq_dyn_axis_parse(ctx, "damper c1.damping=0.01:0.5:100", &spec.axis[1]);
     spec.naxis = 2;
-    double wall[2];
-    for (int th = 1; th <= 2; th++) {
-        sq_dyn_sweep_result *r = NULL;
-        sq_ctx_set_threads(ctx, th);
-        t0 = now();
-        if (sq_dyn_sweep(ctx, m, &spec, &r) != SQ_OK) {
-            fprintf(stderr, "%s\n", sq_ctx_last_error(ctx));
-            return 1;
+    double wall[2] = {INFINITY, INFINITY};
+    for (int round = 0; round < rounds; round++)
+        for (int th = 1; th <= 2; th++) {
+            sq_dyn_sweep_result *r = NULL;
+            sq_ctx_set_threads(ctx, th);
+            double t0 = now();
+            if (sq_dyn_sweep(ctx, m, &spec, &r) != SQ_OK) {
+                fprintf(stderr, "%s\n", sq_ctx_last_error(ctx));
+                return 1;
+            }
+            wall[th - 1] = fmin(wall[th - 1], now() - t0);
+            sq_dyn_sweep_free(r);
         }
-        wall[th - 1] = now() - t0;
-        sq_dyn_sweep_free(r);
-    }
-    printf("100 x 100 stability sweep: %.3f s on 1 thread, %.3f s on 2 (speed-up %.2f)\n",
-           wall[0], wall[1], wall[0] / wall[1]);
+    load_average(load, sizeof load);
+    printf("100 x 100 stability sweep, best of %d: %.3f s on 1 thread, %.3f s on 2 (speed-up "
+           "%.2f); load average %s", rounds, wall[0], wall[1], wall[0] / wall[1], load);
     sq_dyn_axis_clear(&spec.axis[0]);
     sq_dyn_axis_clear(&spec.axis[1]);
     sq_dyn_model_free(m);

@@ -1,6 +1,6 @@
 #!/bin/sh
 # dyn_bench.sh: build bench/dyn_bench.c against the static library of a build directory and run
-# it on the supported thesis model.   bench/dyn_bench.sh [BUILD_DIR] [steps]
+# it on the supported thesis model.   bench/dyn_bench.sh [BUILD_DIR] [steps] [rounds]
 set -e
 B=${1:-build}
 [ $# -gt 0 ] && shift

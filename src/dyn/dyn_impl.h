@@ -8,19 +8,22 @@
 
 #include "squeal/sq_dyn.h"
 
-/* An element force entering a normal load: sign * (k d + k3 d^3 + c d'), d = u_a - u_b. */
+/* A cubic spring's force k3 d^3 (d = u_a - u_b) entering a normal load, with the
+ * declared sign folded into k3. */
 typedef struct {
     int a, b;
-    double k, k3, c, sign;
+    double k3;
 } dyn_term;
 
 /* One friction contact. */
 typedef struct {
     int s, c;              /* slider, counter (n = ground slot for a rigid belt) */
     double speed, preload;
-    int nterm;
+    int nterm;             /* cubic springs among the normal elements */
     dyn_term *term;
     sq_dyn_law law;
+    int affine;            /* coulomb and linear_slope: mu = mu0 + mu1 v_r (no call, no switch) */
+    double mu0, mu1;
     double mu_s, mu_k, beta, v_s;
     size_t ntab;
     const double *tv, *tmu;
@@ -28,11 +31,16 @@ typedef struct {
 
 /* State layout: y = [x_0 .. x_{n-1}, 0, v_0 .. v_{n-1}, 0]: slot n of x and of v is the
  * ground, kept at zero (its inverse mass is 0), so elements to ground need no branch.
- * The linear springs and dampers are compiled into dense M^-1 K and M^-1 C (a matrix-vector
- * product has no scattered updates); only cubic springs stay an element loop. */
+ * Everything linear in the state is compiled into dense arrays: KC = -M^-1 [K C] by
+ * columns (column j < n multiplies x_j, column n + j multiplies v_j), so the product is a
+ * sequence of axpy's over contiguous columns that the compiler vectorises without
+ * reassociating sums, and one row NL of 2n coefficients per contact for the linear part of
+ * its normal load.  With n a constant (rk4.c dispatches small models on n) both are fully
+ * unrolled, branch-free code.  Only cubic springs stay element loops. */
 typedef struct {
     int n, n3, ntf, nc;
-    double *AK, *AC;       /* n x n: M^-1 K and M^-1 C, row-major */
+    double *KC;            /* n x 2n, column-major */
+    double *NL;            /* nc x 2n: normal load = preload + NL_j [x; v] + cubic terms */
     double *a0;            /* n + 1: M^-1 times the constant forces */
     int *ca, *cb;          /* cubic springs */
     double *ck3;
@@ -49,17 +57,37 @@ typedef struct {
     void *mem;             /* one block for everything above */
 } dyn_sys;
 
+/* Models of up to this many dofs get their own unrolled RK4 loop (rk4.c). */
+#define DYN_NFIXED 8
+
+#if defined(__GNUC__)
+#define DYN_INLINE static inline __attribute__((always_inline))
+#else
+#define DYN_INLINE static inline
+#endif
+
 /* Normal load of contact i at state y. */
-static inline double dyn_normal(const dyn_contact *c, const double *y, int n)
+DYN_INLINE double dyn_normal_n(const dyn_sys *S, int i, const double *restrict y, const int n)
 {
-    const double *x = y, *v = y + n + 1;
-    double N = c->preload;
+    const dyn_contact *c = &S->c[i];
+    const double *nl = S->NL + (size_t)i * 2 * n, *v = y + n + 1;
+    double s0 = c->preload, s1 = 0;
+    for (int j = 0; j < n; j++) {
+        s0 += nl[j] * y[j];
+        s1 += nl[n + j] * v[j];
+    }
+    double N = s0 + s1;
     for (int q = 0; q < c->nterm; q++) {
         const dyn_term *t = &c->term[q];
-        const double d = x[t->a] - x[t->b];
-        N += t->sign * (d * (t->k + t->k3 * d * d) + t->c * (v[t->a] - v[t->b]));
+        const double d = y[t->a] - y[t->b];
+        N += t->k3 * d * d * d;
     }
     return N;
+}
+
+static inline double dyn_normal(const dyn_sys *S, int i, const double *y)
+{
+    return dyn_normal_n(S, i, y, S->n);
 }
 
 /* Build / free the compiled system. */
@@ -90,37 +118,55 @@ static inline double dyn_interp(const double *x, const double *y, size_t n, doub
 }
 
 /* Friction coefficient mu(v_r) of a contact's law (signed v_r: linear_slope is not even). */
-static inline double dyn_mu(const dyn_contact *c, double vr)
+DYN_INLINE double dyn_mu(const dyn_contact *c, double vr)
 {
-    switch (c->law) {
-    case SQ_DYN_LAW_COULOMB:
-        return c->mu_k;
-    case SQ_DYN_LAW_LINEAR_SLOPE:
-        /* signed v_r, as the thesis writes it (sec. 4.1.1): (mu_s - beta v_r) N sgn(v_r) */
-        return c->mu_s - c->beta * vr;
-    case SQ_DYN_LAW_STRIBECK:
+    if (c->affine) /* coulomb (mu_k) and linear_slope (mu_s - beta v_r, the thesis sec. 4.1.1) */
+        return c->mu0 + c->mu1 * vr;
+    if (c->law == SQ_DYN_LAW_STRIBECK)
         return c->mu_k + (c->mu_s - c->mu_k) * exp(-fabs(vr) / c->v_s);
-    case SQ_DYN_LAW_TABLE:
-        return dyn_interp(c->tv, c->tmu, c->ntab, fabs(vr));
-    }
-    return 0;
+    return dyn_interp(c->tv, c->tmu, c->ntab, fabs(vr));
 }
 
 /* Accelerations a (n + 1) for state y at time t with contact modes mode[] and slip
  * directions dir[] (+1/-1).  Fills S->N and, for stuck contacts, S->lambda.
- * Returns 0, or -1 when the stuck contacts' constraint matrix is singular.  Inline: it is
- * the integrators' inner loop. */
-static inline int dyn_accel(dyn_sys *S, double t, const double *y, const unsigned char *mode,
-              const signed char *dir, double *a)
+ * Returns 0, or -1 when the stuck contacts' constraint matrix is singular.  Always inline:
+ * it is the integrators' inner loop, and a caller passing a constant n (rk4.c dispatches
+ * small models on n) gets the dense product fully unrolled; all_slip = 1 (a constant)
+ * drops the stick and separation branches when the caller knows every contact slips. */
+DYN_INLINE int dyn_accel_n(dyn_sys *S, double t, const double *restrict y,
+                           const unsigned char *mode, const signed char *dir,
+                           double *restrict a, const int n, const int all_slip)
 {
-    const int n = S->n;
-    const double *x = y, *v = y + n + 1, *im = S->invm;
-    for (int i = 0; i < n; i++) {
-        const double *k = S->AK + i * n, *c = S->AC + i * n;
-        double s = S->a0[i];
-        for (int j = 0; j < n; j++)
-            s -= k[j] * x[j] + c[j] * v[j];
-        a[i] = s;
+    const double *x = y, *v = y + n + 1, *im = S->invm, *KC = S->KC;
+    if (n <= DYN_NFIXED) {
+        /* a constant n: the accumulators live in registers through the whole product;
+         * the displacement and velocity columns are summed in separate chains, which
+         * halves the latency of the sum (RK4's stages are serial, so latency, not the
+         * operation count, sets the speed) */
+        double ax[DYN_NFIXED], av[DYN_NFIXED];
+        for (int i = 0; i < n; i++) {
+            ax[i] = S->a0[i];
+            av[i] = 0;
+        }
+        for (int j = 0; j < n; j++) {
+            const double *kx = KC + (size_t)j * n, *kv = KC + (size_t)(n + j) * n;
+            const double xj = x[j], vj = v[j];
+            for (int i = 0; i < n; i++) {
+                ax[i] += kx[i] * xj;
+                av[i] += kv[i] * vj;
+            }
+        }
+        for (int i = 0; i < n; i++)
+            a[i] = ax[i] + av[i];
+    } else {
+        for (int i = 0; i < n; i++)
+            a[i] = S->a0[i];
+        for (int j = 0; j < n; j++) {
+            const double *kx = KC + (size_t)j * n, *kv = KC + (size_t)(n + j) * n;
+            const double xj = x[j], vj = v[j];
+            for (int i = 0; i < n; i++)
+                a[i] += kx[i] * xj + kv[i] * vj;
+        }
     }
     a[n] = 0;
     for (int i = 0; i < S->ntf; i++)
@@ -135,20 +181,30 @@ static inline int dyn_accel(dyn_sys *S, double t, const double *y, const unsigne
     int nstuck = 0;
     for (int i = 0; i < S->nc; i++) {
         const dyn_contact *c = &S->c[i];
-        const double N = dyn_normal(c, y, n);
+        const double N = dyn_normal_n(S, i, y, n);
         S->N[i] = N;
-        S->lambda[i] = 0;
-        if (mode[i] == SQ_DYN_SLIP) {
+        if (all_slip || mode[i] == SQ_DYN_SLIP) {
             const double vr = c->speed + v[c->c] - v[c->s];
             const double ff = dyn_mu(c, vr) * (N > 0 ? N : 0) * dir[i];
             a[c->s] += ff * im[c->s];
             a[c->c] -= ff * im[c->c];
-        } else if (mode[i] == SQ_DYN_STICK) {
-            S->stuck[nstuck++] = i;
+            if (!all_slip)
+                S->lambda[i] = 0;
+        } else {
+            S->lambda[i] = 0;
+            if (mode[i] == SQ_DYN_STICK)
+                S->stuck[nstuck++] = i;
         }
     }
     a[n] = 0;
     return nstuck ? dyn_constrain(S, a, nstuck) : 0;
+}
+
+/* The general form (any n, any modes) for CVODE, the stability analysis and transitions. */
+static inline int dyn_accel(dyn_sys *S, double t, const double *y, const unsigned char *mode,
+                            const signed char *dir, double *a)
+{
+    return dyn_accel_n(S, t, y, mode, dir, a, S->n, 0);
 }
 
 /* Relative sliding speed v_r = speed + v_counter - v_slider of contact i. */

@@ -7,38 +7,69 @@
 
 #include "dyn_impl.h"
 
-/* dy = f(t, y) in the layout of dyn_impl.h. */
-static inline int deriv(dyn_sys *S, double t, const double *y, const unsigned char *mode,
-                        const signed char *dir, double *dy)
+/* One classical RK4 step (Hairer et al., Table 1.2) from y = [x, v] at t, with the first
+ * stage's accelerations A1 = a(t, y) given in w.  The displacement slopes of the stages
+ * are the stage velocities themselves, read in place instead of copied into slope
+ * vectors (the same arithmetic, one store and reload less on the serial path).  n and
+ * all_slip are constants in the callers. */
+DYN_INLINE int rk4_step(dyn_sys *S, double t, double h, double *restrict y,
+                        const unsigned char *mode, const signed char *dir, double *restrict w,
+                        const int n, const int all_slip)
 {
-    const int n1 = S->n + 1;
-    memcpy(dy, y + n1, (size_t)n1 * sizeof *dy);
-    return dyn_accel(S, t, y, mode, dir, dy + n1);
+    const int n1 = n + 1;
+    double *A1 = w, *A2 = w + n1, *A3 = w + 2 * n1, *A4 = w + 3 * n1;
+    double *s2 = w + 4 * n1, *s3 = s2 + 2 * n1, *s4 = s3 + 2 * n1;
+    double *x = y, *v = y + n1;
+    const double hh = 0.5 * h, h6 = h / 6.0;
+    int bad = 0;
+    for (int i = 0; i < n1; i++) {
+        s2[i] = x[i] + hh * v[i];
+        s2[n1 + i] = v[i] + hh * A1[i];
+    }
+    bad |= dyn_accel_n(S, t + hh, s2, mode, dir, A2, n, all_slip);
+    for (int i = 0; i < n1; i++) {
+        s3[i] = x[i] + hh * s2[n1 + i];
+        s3[n1 + i] = v[i] + hh * A2[i];
+    }
+    bad |= dyn_accel_n(S, t + hh, s3, mode, dir, A3, n, all_slip);
+    for (int i = 0; i < n1; i++) {
+        s4[i] = x[i] + h * s3[n1 + i];
+        s4[n1 + i] = v[i] + h * A3[i];
+    }
+    bad |= dyn_accel_n(S, t + h, s4, mode, dir, A4, n, all_slip);
+    for (int i = 0; i < n1; i++) {
+        x[i] += h6 * (v[i] + 2.0 * (s2[n1 + i] + s3[n1 + i]) + s4[n1 + i]);
+        v[i] += h6 * (A1[i] + 2.0 * (A2[i] + A3[i]) + A4[i]);
+    }
+    return bad;
 }
 
-/* Mode changes at the start of a step, decided from k1 = f(t, y) (already evaluated, so
- * the check costs no extra evaluation).  Returns 1 when a mode changed. */
+/* Contact i must change mode at the start of a step, judged from k1 = f(t, y) (already
+ * evaluated, so the check costs no extra evaluation). */
+DYN_INLINE int trigger(const dyn_sys *S, int i, const double *y, const unsigned char *mode,
+                       const signed char *dir)
+{
+    const double N = S->N[i];
+    if (mode[i] == SQ_DYN_SLIP)
+        return !(N > 0) || dyn_vr(S, i, y) * dir[i] <= 0;
+    if (mode[i] == SQ_DYN_STICK)
+        return !(N > 0) || fabs(S->lambda[i]) > S->c[i].mu_s * N;
+    return N > 0;
+}
+
+/* Mode changes at the start of a step.  Returns 1 when a mode changed. */
 static int switch_modes(sq_ctx *ctx, dyn_sys *S, double t, double *y, unsigned char *mode,
                         signed char *dir, double *a, sq_dyn_result *r, int *fail)
 {
     int changed = 0;
     for (int i = 0; i < S->nc; i++) {
-        const dyn_contact *c = &S->c[i];
-        const double N = S->N[i];
-        int trigger;
-        if (mode[i] == SQ_DYN_SLIP)
-            trigger = !(N > 0) || dyn_vr(S, i, y) * dir[i] <= 0;
-        else if (mode[i] == SQ_DYN_STICK)
-            trigger = !(N > 0) || fabs(S->lambda[i]) > c->mu_s * N;
-        else
-            trigger = N > 0;
-        if (!trigger)
+        if (!trigger(S, i, y, mode, dir))
             continue;
         int from = mode[i];
         mode[i] = (unsigned char)dyn_transition(S, t, y, mode, dir, i, a);
         if (mode[i] != from) {
             changed = 1;
-            if (r && dyn_add_event(ctx, r, t, i, from, mode[i], y[c->s]) != SQ_OK)
+            if (r && dyn_add_event(ctx, r, t, i, from, mode[i], y[S->c[i].s]) != SQ_OK)
                 *fail = 1;
         } else if (mode[i] == SQ_DYN_SLIP) {
             changed = 1; /* reversed direction */
@@ -47,64 +78,84 @@ static int switch_modes(sq_ctx *ctx, dyn_sys *S, double t, double *y, unsigned c
     return changed;
 }
 
-static sq_status rk4_loop(sq_ctx *ctx, dyn_sys *S, double *y, double h, size_t nsteps,
-                          sq_dyn_result *r)
+static int all_slipping(const dyn_sys *S, const unsigned char *mode)
 {
-    const int n1 = S->n + 1, ny = 2 * n1;
-    double *w = sq_calloc(ctx, (size_t)ny * 6 + 1, sizeof *w);
-    unsigned char *mode = sq_calloc(ctx, (size_t)S->nc + 1, 1);
-    signed char *dir = sq_calloc(ctx, (size_t)S->nc + 1, 1);
-    sq_status st = SQ_OK;
-    if (!w || !mode || !dir) {
-        st = SQ_ERR_NOMEM;
-        goto done;
-    }
-    double *k1 = w, *k2 = w + ny, *k3 = w + 2 * ny, *k4 = w + 3 * ny, *tmp = w + 4 * ny;
-    double *a = w + 5 * ny;
-    dyn_initial_modes(S, 0, y, mode, dir, a);
-    if (r)
-        dyn_record(S, r, 0, 0, y, mode);
-    int fail = 0;
+    for (int i = 0; i < S->nc; i++)
+        if (mode[i] != SQ_DYN_SLIP)
+            return 0;
+    return 1;
+}
+
+/* The stepping loop for a model of n dofs.  Always inline with a constant n from
+ * rk4_loop's dispatch, so each small model size gets its own unrolled copy; while every
+ * contact slips (the common case, and all of steady sliding) the stages skip the stick
+ * and separation branches. */
+DYN_INLINE sq_status rk4_steps(sq_ctx *ctx, dyn_sys *S, double *y, double h, size_t nsteps,
+                               sq_dyn_result *r, unsigned char *mode, signed char *dir,
+                               double *w, const int n)
+{
+    const int ny = 2 * (n + 1);
+    double *A1 = w, *a = w + 11 * (n + 1); /* after rk4_step's stages */
+    int fail = 0, slipping = all_slipping(S, mode);
     for (size_t k = 0; k < nsteps; k++) {
         const double t = (double)k * h;
-        int bad = deriv(S, t, y, mode, dir, k1);
-        if (S->nc && switch_modes(ctx, S, t, y, mode, dir, a, r, &fail))
-            bad |= deriv(S, t, y, mode, dir, k1);
-        for (int i = 0; i < ny; i++)
-            tmp[i] = y[i] + 0.5 * h * k1[i];
-        bad |= deriv(S, t + 0.5 * h, tmp, mode, dir, k2);
-        for (int i = 0; i < ny; i++)
-            tmp[i] = y[i] + 0.5 * h * k2[i];
-        bad |= deriv(S, t + 0.5 * h, tmp, mode, dir, k3);
-        for (int i = 0; i < ny; i++)
-            tmp[i] = y[i] + h * k3[i];
-        bad |= deriv(S, t + h, tmp, mode, dir, k4);
-        for (int i = 0; i < ny; i++)
-            y[i] += h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
-        if (bad || fail) {
-            st = fail ? SQ_ERR_NOMEM
-                      : sq_error(ctx, SQ_ERR_SINGULAR, "stuck contacts form a singular constraint at t = %g s", t);
-            goto done;
+        int bad = slipping ? dyn_accel_n(S, t, y, mode, dir, A1, n, 1)
+                           : dyn_accel_n(S, t, y, mode, dir, A1, n, 0);
+        int any = 0;
+        for (int i = 0; i < S->nc; i++)
+            any |= trigger(S, i, y, mode, dir);
+        if (any && switch_modes(ctx, S, t, y, mode, dir, a, r, &fail)) {
+            slipping = all_slipping(S, mode);
+            bad |= dyn_accel_n(S, t, y, mode, dir, A1, n, 0);
         }
+        bad |= slipping ? rk4_step(S, t, h, y, mode, dir, w, n, 1)
+                        : rk4_step(S, t, h, y, mode, dir, w, n, 0);
+        if (bad || fail)
+            return fail ? SQ_ERR_NOMEM
+                        : sq_error(ctx, SQ_ERR_SINGULAR,
+                                   "stuck contacts form a singular constraint at t = %g s", t);
         if ((k & 63) == 63 || r) {
             double big = 0;
             for (int i = 0; i < ny; i++)
                 big = fmax(big, fabs(y[i]));
             if (!(big < DYN_BLOWUP)) {
-                if (!r) {
-                    st = sq_error(ctx, SQ_ERR_UNSTABLE, "the state left %g at t = %g s",
-                                  DYN_BLOWUP, t + h);
-                    goto done;
-                }
+                if (!r)
+                    return sq_error(ctx, SQ_ERR_UNSTABLE, "the state left %g at t = %g s",
+                                    DYN_BLOWUP, t + h);
                 r->nt = k + 1;
                 r->stopped = 1;
-                goto done;
+                return SQ_OK;
             }
         }
         if (r)
             dyn_record(S, r, k + 1, t + h, y, mode);
     }
-done:
+    return SQ_OK;
+}
+
+static sq_status rk4_loop(sq_ctx *ctx, dyn_sys *S, double *y, double h, size_t nsteps,
+                          sq_dyn_result *r)
+{
+    const int n1 = S->n + 1;
+    double *w = sq_calloc(ctx, (size_t)n1 * 12 + 1, sizeof *w); /* see rk4_step */
+    unsigned char *mode = sq_calloc(ctx, (size_t)S->nc + 1, 1);
+    signed char *dir = sq_calloc(ctx, (size_t)S->nc + 1, 1);
+    sq_status st = SQ_ERR_NOMEM;
+    if (w && mode && dir) {
+        dyn_initial_modes(S, 0, y, mode, dir, w + 11 * n1);
+        if (r)
+            dyn_record(S, r, 0, 0, y, mode);
+        /* constant n for the small models this module is for; any other size runs the
+         * same code with n read at run time */
+#define DYN_RK4_CASE(N) case N: st = rk4_steps(ctx, S, y, h, nsteps, r, mode, dir, w, N); break;
+        switch (S->n) { /* up to DYN_NFIXED */
+            DYN_RK4_CASE(1) DYN_RK4_CASE(2) DYN_RK4_CASE(3) DYN_RK4_CASE(4)
+            DYN_RK4_CASE(5) DYN_RK4_CASE(6) DYN_RK4_CASE(7) DYN_RK4_CASE(8)
+        default:
+            st = rk4_steps(ctx, S, y, h, nsteps, r, mode, dir, w, S->n);
+        }
+#undef DYN_RK4_CASE
+    }
     free(w);
     free(mode);
     free(dir);

@@ -63,7 +63,7 @@ void dyn_record(const dyn_sys *S, sq_dyn_result *r, size_t k, double t, const do
     memcpy(r->x + k * n, y, n * sizeof *y);
     memcpy(r->v + k * n, y + n + 1, n * sizeof *y);
     for (size_t i = 0; i < nc; i++) {
-        r->normal[k * nc + i] = dyn_normal(&S->c[i], y, S->n);
+        r->normal[k * nc + i] = dyn_normal(S, (int)i, y);
         r->mode[k * nc + i] = mode[i];
     }
 }

@@ -31,12 +31,14 @@ static void *carve(carver *cv, size_t bytes)
     return cv->base ? cv->base + at : NULL;
 }
 
-static size_t layout(const sq_dyn_model *m, dyn_sys *S, char *base)
+static size_t layout(const sq_dyn_model *m, dyn_sys *S, char *base, double **W)
 {
     carver cv = {base, 0};
     size_t n = m->ndof, nc = m->nfriction, nf = m->nforce, ns = m->nspring;
-    S->AK = carve(&cv, n * n * sizeof(double));
-    S->AC = carve(&cv, n * n * sizeof(double));
+    S->KC = carve(&cv, 2 * n * n * sizeof(double));
+    S->NL = carve(&cv, 2 * n * nc * sizeof(double));
+    /* dense scratch rows W: n + nc rows over the 2n + 2 state slots */
+    *W = carve(&cv, (n + nc) * (2 * n + 2) * sizeof(double));
     S->a0 = carve(&cv, (n + 1) * sizeof(double));
     S->ca = carve(&cv, ns * sizeof(int));
     S->cb = carve(&cv, ns * sizeof(int));
@@ -52,34 +54,53 @@ static size_t layout(const sq_dyn_model *m, dyn_sys *S, char *base)
     S->r = carve(&cv, (nc + 1) * sizeof(double));
     S->ipiv = carve(&cv, (nc + 1) * sizeof(int));
     for (size_t i = 0; i < nc; i++) {
-        dyn_term *term = carve(&cv, m->frictions[i].nnormal * sizeof(dyn_term));
+        dyn_term *term = carve(&cv, (m->frictions[i].nnormal + 1) * sizeof(dyn_term));
         if (base)
             S->c[i].term = term;
     }
     return cv.off + 16;
 }
 
-/* Add a two-node element of coefficient k between slots a, b to the n x n matrix A. */
-static void stamp(double *A, int n, int a, int b, double k)
+/* Add a two-slot element of coefficient k between slots a, b of the dense rows W (width
+ * w): the force on a is -k (y_a - y_b), on b the opposite; ground rows are not kept. */
+static void stamp(double *W, int w, int n, int a, int b, int off, double k)
 {
-    A[a * n + a] += k;
+    W[a * w + off + a] -= k;
+    W[a * w + off + b] += k;
     if (b < n) {
-        A[a * n + b] -= k;
-        A[b * n + a] -= k;
-        A[b * n + b] += k;
+        W[b * w + off + a] += k;
+        W[b * w + off + b] -= k;
     }
+}
+
+/* Copy the dense rows W (n + nc rows over the 2n + 2 state slots) into KC (column-major)
+ * and NL, dropping the ground slots. */
+static void densify(dyn_sys *S, const double *W)
+{
+    const int n = S->n, w = 2 * n + 2;
+    for (int r = 0; r < n; r++)
+        for (int j = 0; j < n; j++) {
+            S->KC[(size_t)j * n + r] = W[r * w + j];
+            S->KC[(size_t)(n + j) * n + r] = W[r * w + n + 1 + j];
+        }
+    for (int i = 0; i < S->nc; i++)
+        for (int j = 0; j < n; j++) {
+            S->NL[(size_t)i * 2 * n + j] = W[(n + i) * w + j];
+            S->NL[(size_t)i * 2 * n + n + j] = W[(n + i) * w + n + 1 + j];
+        }
 }
 
 sq_status dyn_sys_build(sq_ctx *ctx, const sq_dyn_model *m, dyn_sys *S)
 {
     memset(S, 0, sizeof *S);
-    size_t bytes = layout(m, S, NULL);
+    double *W = NULL;
+    size_t bytes = layout(m, S, NULL, &W);
     S->mem = sq_calloc(ctx, 1, bytes);
     if (!S->mem)
         return SQ_ERR_NOMEM;
     char *base = (char *)(((uintptr_t)S->mem + 15) & ~(uintptr_t)15);
-    layout(m, S, base);
-    const int n = (int)m->ndof;
+    layout(m, S, base, &W);
+    const int n = (int)m->ndof, w = 2 * n + 2, nv = n + 1;
     S->n = n;
     S->nc = (int)m->nfriction;
 #define SLOT(i) ((i) == SQ_DYN_GROUND ? n : (i))
@@ -88,7 +109,7 @@ sq_status dyn_sys_build(sq_ctx *ctx, const sq_dyn_model *m, dyn_sys *S)
     S->invm[n] = 0;
     for (size_t i = 0; i < m->nspring; i++) {
         const sq_dyn_spring *sp = &m->springs[i];
-        stamp(S->AK, n, sp->a, SLOT(sp->b), sp->stiffness);
+        stamp(W, w, n, sp->a, SLOT(sp->b), 0, sp->stiffness);
         if (sp->cubic != 0) {
             S->ca[S->n3] = sp->a;
             S->cb[S->n3] = SLOT(sp->b);
@@ -96,11 +117,10 @@ sq_status dyn_sys_build(sq_ctx *ctx, const sq_dyn_model *m, dyn_sys *S)
         }
     }
     for (size_t i = 0; i < m->ndamper; i++)
-        stamp(S->AC, n, m->dampers[i].a, SLOT(m->dampers[i].b), m->dampers[i].damping);
-    for (int i = 0; i < n * n; i++) {
-        S->AK[i] *= S->invm[i / n];
-        S->AC[i] *= S->invm[i / n];
-    }
+        stamp(W, w, n, m->dampers[i].a, SLOT(m->dampers[i].b), nv, m->dampers[i].damping);
+    for (int r = 0; r < n; r++)
+        for (int j = 0; j < w; j++)
+            W[r * w + j] *= S->invm[r];
     for (size_t i = 0; i < m->nforce; i++) {
         const sq_dyn_force *f = &m->forces[i];
         if (f->ntable) {
@@ -113,37 +133,38 @@ sq_status dyn_sys_build(sq_ctx *ctx, const sq_dyn_model *m, dyn_sys *S)
     for (int i = 0; i < S->nc; i++) {
         const sq_dyn_friction *f = &m->frictions[i];
         dyn_contact *c = &S->c[i];
+        double *row = W + (size_t)(n + i) * w;
         c->s = f->slider;
         c->c = SLOT(f->counter);
         c->speed = f->speed;
         c->preload = f->preload;
-        c->nterm = (int)f->nnormal;
-        for (int k = 0; k < c->nterm; k++) {
+        for (size_t k = 0; k < f->nnormal; k++) {
             const sq_dyn_normal_term *nt = &f->normal[k];
-            dyn_term *t = &c->term[k];
-            memset(t, 0, sizeof *t);
-            t->sign = nt->sign;
-            if (nt->is_damper) {
-                t->a = m->dampers[nt->index].a;
-                t->b = SLOT(m->dampers[nt->index].b);
-                t->c = m->dampers[nt->index].damping;
-            } else {
-                t->a = m->springs[nt->index].a;
-                t->b = SLOT(m->springs[nt->index].b);
-                t->k = m->springs[nt->index].stiffness;
-                t->k3 = m->springs[nt->index].cubic;
-            }
+            /* the element's force k d + c d' (d = u_a - u_b) with the declared sign */
+            const int is_d = nt->is_damper;
+            const int a = is_d ? m->dampers[nt->index].a : m->springs[nt->index].a;
+            const int b = SLOT(is_d ? m->dampers[nt->index].b : m->springs[nt->index].b);
+            const double coef = nt->sign * (is_d ? m->dampers[nt->index].damping
+                                                 : m->springs[nt->index].stiffness);
+            row[(is_d ? nv : 0) + a] += coef;
+            row[(is_d ? nv : 0) + b] -= coef;
+            if (!is_d && m->springs[nt->index].cubic != 0)
+                c->term[c->nterm++] = (dyn_term){a, b, nt->sign * m->springs[nt->index].cubic};
         }
         c->law = f->law;
         c->mu_s = f->mu_s;
         c->mu_k = f->mu_k;
         c->beta = f->beta;
         c->v_s = f->v_s;
+        c->affine = f->law == SQ_DYN_LAW_COULOMB || f->law == SQ_DYN_LAW_LINEAR_SLOPE;
+        c->mu0 = f->law == SQ_DYN_LAW_COULOMB ? f->mu_k : f->mu_s;
+        c->mu1 = f->law == SQ_DYN_LAW_LINEAR_SLOPE ? -f->beta : 0;
         c->ntab = f->ntable;
         c->tv = f->table_v;
         c->tmu = f->table_mu;
     }
 #undef SLOT
+    densify(S, W);
     return SQ_OK;
 }
 
