@@ -196,8 +196,10 @@ sq_status sq_dyn_stability(sq_ctx *ctx, const sq_dyn_model *model,
 void sq_dyn_stability_free(sq_dyn_stability_result *r);
 
 /* Names of dofs in groups without ground support that carry a net force (for warnings):
- * writes a space-separated list into buf (empty when none) and returns the count. */
-size_t sq_dyn_unsupported(const sq_dyn_model *model, char *buf, size_t size);
+ * writes a space-separated list into buf (empty when none) and their count into *count.
+ * SQ_ERR_NOMEM when its workspace cannot be allocated. */
+sq_status sq_dyn_unsupported(sq_ctx *ctx, const sq_dyn_model *model, char *buf, size_t size,
+                             size_t *count);
 
 /* ---- parameter maps ---- */
 

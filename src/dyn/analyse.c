@@ -10,13 +10,14 @@
 
 /* Period from upward crossings of the mean: the smallest k (crossings per period, for
  * signals crossing several times per cycle) whose k-step intervals all agree. */
-static double crossing_period(const double *t, const double *x, size_t stride, size_t i0,
-                              size_t i1, double mean, double dt)
+static sq_status crossing_period(sq_ctx *ctx, const double *t, const double *x, size_t stride,
+                                 size_t i0, size_t i1, double mean, double dt, double *out)
 {
     size_t cap = i1 - i0, nc = 0;
-    double *c = malloc((cap + 1) * sizeof *c);
+    *out = NAN;
+    double *c = sq_calloc(ctx, cap + 1, sizeof *c);
     if (!c)
-        return NAN;
+        return SQ_ERR_NOMEM;
     for (size_t i = i0 + 1; i < i1; i++) {
         double a = x[(i - 1) * stride] - mean, b = x[i * stride] - mean;
         if (a < 0 && b >= 0)
@@ -34,7 +35,8 @@ static double crossing_period(const double *t, const double *x, size_t stride, s
         }
     }
     free(c);
-    return period;
+    *out = period;
+    return SQ_OK;
 }
 
 /* Largest 2^a 3^b 5^c <= n: FFTW is fastest on such lengths. */
@@ -210,7 +212,9 @@ sq_status dyn_analyse(sq_ctx *ctx, const sq_dyn_model *m, sq_dyn_result *r, int 
     }
     if (stationary) {
         window_stats w = stats(r->x + ref, n, i0, nt);
-        r->period_s = crossing_period(r->t, r->x + ref, n, i0, nt, w.mid, dt);
+        sq_status st = crossing_period(ctx, r->t, r->x + ref, n, i0, nt, w.mid, dt, &r->period_s);
+        if (st != SQ_OK)
+            return st;
         r->classification = isfinite(r->period_s) ? SQ_DYN_LIMIT_CYCLE : SQ_DYN_UNSETTLED;
         if (isfinite(r->period_s)) {
             /* over whole periods only, so a partial cycle does not bias the fraction */

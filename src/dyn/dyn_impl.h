@@ -90,6 +90,9 @@ static inline double dyn_normal(const dyn_sys *S, int i, const double *y)
     return dyn_normal_n(S, i, y, S->n);
 }
 
+/* strdup through sq_calloc (so a failing-allocator test reaches it); NULL for NULL. */
+char *dyn_strdup(sq_ctx *ctx, const char *s);
+
 /* Build / free the compiled system. */
 sq_status dyn_sys_build(sq_ctx *ctx, const sq_dyn_model *m, dyn_sys *S);
 void dyn_sys_free(dyn_sys *S);

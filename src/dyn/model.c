@@ -49,9 +49,20 @@ void sq_dyn_model_free(sq_dyn_model *m)
     free(m);
 }
 
-static void *dup_array(const void *src, size_t n, size_t size, int *fail)
+char *dyn_strdup(sq_ctx *ctx, const char *s)
 {
-    void *p = malloc(n * size + 1);
+    if (!s)
+        return NULL;
+    size_t n = strlen(s) + 1;
+    char *p = sq_calloc(ctx, n, 1);
+    if (p)
+        memcpy(p, s, n);
+    return p;
+}
+
+static void *dup_array(sq_ctx *ctx, const void *src, size_t n, size_t size, int *fail)
+{
+    void *p = sq_calloc(ctx, n + 1, size);
     if (!p) {
         *fail = 1;
         return NULL;
@@ -61,9 +72,9 @@ static void *dup_array(const void *src, size_t n, size_t size, int *fail)
     return p;
 }
 
-static char *dup_name(const char *s, int *fail)
+static char *dup_name(sq_ctx *ctx, const char *s, int *fail)
 {
-    char *p = s ? sq_strdup(s) : NULL;
+    char *p = dyn_strdup(ctx, s);
     if (s && !p)
         *fail = 1;
     return p;
@@ -76,15 +87,15 @@ sq_dyn_model *sq_dyn_model_copy(sq_ctx *ctx, const sq_dyn_model *m)
         return NULL;
     int fail = 0;
     *c = *m;
-    c->dofs = dup_array(m->dofs, m->ndof, sizeof *m->dofs, &fail);
-    c->springs = dup_array(m->springs, m->nspring, sizeof *m->springs, &fail);
-    c->dampers = dup_array(m->dampers, m->ndamper, sizeof *m->dampers, &fail);
-    c->forces = dup_array(m->forces, m->nforce, sizeof *m->forces, &fail);
-    c->frictions = dup_array(m->frictions, m->nfriction, sizeof *m->frictions, &fail);
-    c->x0 = dup_array(m->x0, m->ndof, sizeof *m->x0, &fail);
-    c->v0 = dup_array(m->v0, m->ndof, sizeof *m->v0, &fail);
-    c->classify = dup_array(m->classify, m->ndof, sizeof *m->classify, &fail);
-    c->phase = dup_array(m->phase, m->ndof, sizeof *m->phase, &fail);
+    c->dofs = dup_array(ctx, m->dofs, m->ndof, sizeof *m->dofs, &fail);
+    c->springs = dup_array(ctx, m->springs, m->nspring, sizeof *m->springs, &fail);
+    c->dampers = dup_array(ctx, m->dampers, m->ndamper, sizeof *m->dampers, &fail);
+    c->forces = dup_array(ctx, m->forces, m->nforce, sizeof *m->forces, &fail);
+    c->frictions = dup_array(ctx, m->frictions, m->nfriction, sizeof *m->frictions, &fail);
+    c->x0 = dup_array(ctx, m->x0, m->ndof, sizeof *m->x0, &fail);
+    c->v0 = dup_array(ctx, m->v0, m->ndof, sizeof *m->v0, &fail);
+    c->classify = dup_array(ctx, m->classify, m->ndof, sizeof *m->classify, &fail);
+    c->phase = dup_array(ctx, m->phase, m->ndof, sizeof *m->phase, &fail);
     if (fail) {
         /* the element arrays still point into m: forget their counts before freeing */
         c->ndof = c->nspring = c->ndamper = c->nforce = c->nfriction = 0;
@@ -93,24 +104,24 @@ sq_dyn_model *sq_dyn_model_copy(sq_ctx *ctx, const sq_dyn_model *m)
         return NULL;
     }
     for (size_t i = 0; i < m->ndof; i++)
-        c->dofs[i].name = dup_name(m->dofs[i].name, &fail);
+        c->dofs[i].name = dup_name(ctx, m->dofs[i].name, &fail);
     for (size_t i = 0; i < m->nspring; i++)
-        c->springs[i].name = dup_name(m->springs[i].name, &fail);
+        c->springs[i].name = dup_name(ctx, m->springs[i].name, &fail);
     for (size_t i = 0; i < m->ndamper; i++)
-        c->dampers[i].name = dup_name(m->dampers[i].name, &fail);
+        c->dampers[i].name = dup_name(ctx, m->dampers[i].name, &fail);
     for (size_t i = 0; i < m->nforce; i++) {
         const sq_dyn_force *f = &m->forces[i];
-        c->forces[i].name = dup_name(f->name, &fail);
-        c->forces[i].t = f->ntable ? dup_array(f->t, f->ntable, sizeof *f->t, &fail) : NULL;
-        c->forces[i].f = f->ntable ? dup_array(f->f, f->ntable, sizeof *f->f, &fail) : NULL;
+        c->forces[i].name = dup_name(ctx, f->name, &fail);
+        c->forces[i].t = f->ntable ? dup_array(ctx, f->t, f->ntable, sizeof *f->t, &fail) : NULL;
+        c->forces[i].f = f->ntable ? dup_array(ctx, f->f, f->ntable, sizeof *f->f, &fail) : NULL;
     }
     for (size_t i = 0; i < m->nfriction; i++) {
         const sq_dyn_friction *s = &m->frictions[i];
         sq_dyn_friction *d = &c->frictions[i];
-        d->name = dup_name(s->name, &fail);
-        d->normal = dup_array(s->normal, s->nnormal, sizeof *s->normal, &fail);
-        d->table_v = s->ntable ? dup_array(s->table_v, s->ntable, sizeof(double), &fail) : NULL;
-        d->table_mu = s->ntable ? dup_array(s->table_mu, s->ntable, sizeof(double), &fail) : NULL;
+        d->name = dup_name(ctx, s->name, &fail);
+        d->normal = dup_array(ctx, s->normal, s->nnormal, sizeof *s->normal, &fail);
+        d->table_v = s->ntable ? dup_array(ctx, s->table_v, s->ntable, sizeof(double), &fail) : NULL;
+        d->table_mu = s->ntable ? dup_array(ctx, s->table_mu, s->ntable, sizeof(double), &fail) : NULL;
     }
     if (fail) {
         sq_dyn_model_free(c);
@@ -238,17 +249,21 @@ static int root(int *p, int i)
     return i;
 }
 
-size_t sq_dyn_unsupported(const sq_dyn_model *m, char *buf, size_t size)
+sq_status sq_dyn_unsupported(sq_ctx *ctx, const sq_dyn_model *m, char *buf, size_t size,
+                             size_t *nunsupported)
 {
     if (size)
         buf[0] = '\0';
+    *nunsupported = 0;
     int n = (int)m->ndof;
-    int *p = malloc((size_t)(n + 1) * sizeof *p);
-    int *grounded = calloc((size_t)n + 1, sizeof *grounded);
-    double *net = calloc((size_t)n + 1, sizeof *net);
+    int *p = sq_calloc(ctx, (size_t)n + 1, sizeof *p);
+    int *grounded = sq_calloc(ctx, (size_t)n + 1, sizeof *grounded);
+    double *net = sq_calloc(ctx, (size_t)n + 1, sizeof *net);
     size_t count = 0;
+    sq_status st = SQ_ERR_NOMEM;
     if (!p || !grounded || !net)
         goto done;
+    st = SQ_OK;
     for (int i = 0; i < n; i++)
         p[i] = i;
     for (size_t i = 0; i < m->nspring; i++) {
@@ -290,9 +305,10 @@ size_t sq_dyn_unsupported(const sq_dyn_model *m, char *buf, size_t size)
         if (k + 1 < size)
             snprintf(buf + k, size - k, "%s%s", k ? " " : "", m->dofs[i].name);
     }
+    *nunsupported = count;
 done:
     free(p);
     free(grounded);
     free(net);
-    return count;
+    return st;
 }

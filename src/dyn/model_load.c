@@ -22,14 +22,32 @@ static size_t tokens(char *s, char **tok, size_t max)
     return n;
 }
 
-/* Tokens of a list value: a private copy (*copy, free it) and an array (*tok, free it). */
-static size_t split_list(const char *val, char **copy, char ***tok)
+/* Allocation through the context (so a failing-allocator test reaches it); a failure sets
+ * *nomem, which sq_dyn_load turns into SQ_ERR_NOMEM. */
+static void *lcalloc(sq_ctx *ctx, int *nomem, size_t n, size_t size)
 {
-    char *probe = sq_strdup(val);
-    size_t n = probe ? tokens(probe, NULL, 0) : 0;
-    free(probe);
-    *copy = sq_strdup(val);
-    *tok = calloc(n + 1, sizeof **tok);
+    void *p = sq_calloc(ctx, n, size);
+    if (!p)
+        *nomem = 1;
+    return p;
+}
+
+static char *lstrdup(sq_ctx *ctx, int *nomem, const char *s)
+{
+    char *p = dyn_strdup(ctx, s);
+    if (s && !p)
+        *nomem = 1;
+    return p;
+}
+
+/* Tokens of a list value: a private copy (*copy, free it) and an array (*tok, free it). */
+static size_t split_list(sq_ctx *ctx, int *nomem, const char *val, char **copy, char ***tok)
+{
+    *copy = lstrdup(ctx, nomem, val);
+    size_t n = *copy ? tokens(*copy, NULL, 0) : 0;
+    free(*copy);
+    *copy = lstrdup(ctx, nomem, val);
+    *tok = lcalloc(ctx, nomem, n + 1, sizeof **tok);
     if (!*copy || !*tok)
         return 0;
     tokens(*copy, *tok, n);
@@ -60,7 +78,8 @@ static int want_dof(sq_config *cfg, const sq_dyn_model *m, const char *sec, cons
 }
 
 /* "dofs = a [b]" of a spring or damper. */
-static int read_pair(sq_config *cfg, const sq_dyn_model *m, const char *sec, int *a, int *b)
+static int read_pair(sq_ctx *ctx, int *nomem, sq_config *cfg, const sq_dyn_model *m,
+                     const char *sec, int *a, int *b)
 {
     const char *val = NULL;
     *a = 0;
@@ -68,8 +87,10 @@ static int read_pair(sq_config *cfg, const sq_dyn_model *m, const char *sec, int
     if (sq_config_string(cfg, sec, "dofs", &val, 1, NULL) <= 0) {
         return -1;
     }
-    char *copy = sq_strdup(val), *tok[3];
-    size_t n = copy ? tokens(copy, tok, 3) : 0;
+    char *copy = lstrdup(ctx, nomem, val), *tok[3];
+    if (!copy)
+        return -1;
+    size_t n = tokens(copy, tok, 3);
     int ok = 0;
     if (n < 1 || n > 2) {
         sq_config_problem(cfg, sec, "dofs",
@@ -92,7 +113,7 @@ static int read_pair(sq_config *cfg, const sq_dyn_model *m, const char *sec, int
 }
 
 /* A two-column table (x increasing) from a CSV file named in section.key. */
-static int read_table(sq_ctx *ctx, sq_config *cfg, const char *sec, const char *key,
+static int read_table(sq_ctx *ctx, int *nomem, sq_config *cfg, const char *sec, const char *key,
                       const char *file, const char *xcol, const char *ycol, size_t *n,
                       double **x, double **y)
 {
@@ -110,8 +131,8 @@ static int read_table(sq_ctx *ctx, sq_config *cfg, const char *sec, const char *
                           key, file, sec, xcol, ycol);
         goto done;
     }
-    *x = malloc(csv.nrows * sizeof **x);
-    *y = malloc(csv.nrows * sizeof **y);
+    *x = lcalloc(ctx, nomem, csv.nrows, sizeof **x);
+    *y = lcalloc(ctx, nomem, csv.nrows, sizeof **y);
     if (!*x || !*y)
         goto done;
     for (size_t i = 0; i < csv.nrows; i++) {
@@ -138,40 +159,40 @@ done:
     return ok ? 0 : -1;
 }
 
-static void read_dofs(sq_config *cfg, sq_dyn_model *m)
+static void read_dofs(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model *m)
 {
     for (size_t i = 0; i < m->ndof; i++) {
         const char *sec = sq_config_section(cfg, "dof", i);
-        m->dofs[i].name = sq_strdup(sq_config_section_label(sec));
+        m->dofs[i].name = lstrdup(ctx, nomem, sq_config_section_label(sec));
         sq_config_real(cfg, sec, "mass", &m->dofs[i].mass, SQ_POSITIVE("kg"));
     }
 }
 
-static void read_elements(sq_config *cfg, sq_dyn_model *m)
+static void read_elements(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model *m)
 {
     for (size_t i = 0; i < m->nspring; i++) {
         const char *sec = sq_config_section(cfg, "spring", i);
         sq_dyn_spring *s = &m->springs[i];
-        s->name = sq_strdup(sq_config_section_label(sec));
-        read_pair(cfg, m, sec, &s->a, &s->b);
+        s->name = lstrdup(ctx, nomem, sq_config_section_label(sec));
+        read_pair(ctx, nomem, cfg, m, sec, &s->a, &s->b);
         sq_config_real(cfg, sec, "stiffness", &s->stiffness, SQ_ANY_OR(0, "N/m"));
         sq_config_real(cfg, sec, "cubic", &s->cubic, SQ_ANY_OR(0, "N/m^3"));
     }
     for (size_t i = 0; i < m->ndamper; i++) {
         const char *sec = sq_config_section(cfg, "damper", i);
         sq_dyn_damper *d = &m->dampers[i];
-        d->name = sq_strdup(sq_config_section_label(sec));
-        read_pair(cfg, m, sec, &d->a, &d->b);
+        d->name = lstrdup(ctx, nomem, sq_config_section_label(sec));
+        read_pair(ctx, nomem, cfg, m, sec, &d->a, &d->b);
         sq_config_real(cfg, sec, "damping", &d->damping, SQ_NONNEGATIVE_OR(0, "N s/m"));
     }
 }
 
-static void read_forces(sq_ctx *ctx, sq_config *cfg, sq_dyn_model *m)
+static void read_forces(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model *m)
 {
     for (size_t i = 0; i < m->nforce; i++) {
         const char *sec = sq_config_section(cfg, "force", i);
         sq_dyn_force *f = &m->forces[i];
-        f->name = sq_strdup(sq_config_section_label(sec));
+        f->name = lstrdup(ctx, nomem, sq_config_section_label(sec));
         const char *dof = NULL, *table = NULL;
         if (sq_config_string(cfg, sec, "dof", &dof, 1, NULL) > 0)
             f->dof = want_dof(cfg, m, sec, "dof", dof);
@@ -184,7 +205,7 @@ static void read_forces(sq_ctx *ctx, sq_config *cfg, sq_dyn_model *m)
                               "missing required key 'value' in [%s] (a force in N, or table = "
                               "file.csv with columns time_s,force_n)", sec);
         else if (has_table > 0)
-            read_table(ctx, cfg, sec, "table", table, "time_s", "force_n", &f->ntable, &f->t,
+            read_table(ctx, nomem, cfg, sec, "table", table, "time_s", "force_n", &f->ntable, &f->t,
                        &f->f);
         if (f->dof < 0)
             f->dof = 0;
@@ -192,14 +213,15 @@ static void read_forces(sq_ctx *ctx, sq_config *cfg, sq_dyn_model *m)
 }
 
 /* "normal_elements = kT cT -kx": springs or dampers whose force adds to N. */
-static void read_normal(sq_config *cfg, const sq_dyn_model *m, const char *sec, sq_dyn_friction *c)
+static void read_normal(sq_ctx *ctx, int *nomem, sq_config *cfg, const sq_dyn_model *m,
+                        const char *sec, sq_dyn_friction *c)
 {
     const char *val = NULL;
     if (sq_config_string(cfg, sec, "normal_elements", &val, 0, NULL) <= 0)
         return;
     char *copy = NULL, **tok = NULL;
-    size_t n = split_list(val, &copy, &tok);
-    c->normal = calloc(n + 1, sizeof *c->normal);
+    size_t n = split_list(ctx, nomem, val, &copy, &tok);
+    c->normal = lcalloc(ctx, nomem, n + 1, sizeof *c->normal);
     if (!c->normal)
         n = 0;
     for (size_t k = 0; k < n; k++) {
@@ -234,7 +256,7 @@ static void read_normal(sq_config *cfg, const sq_dyn_model *m, const char *sec, 
 
 static const char *const law_names[] = {"coulomb", "linear_slope", "stribeck", "table", NULL};
 
-static void read_law(sq_ctx *ctx, sq_config *cfg, const char *sec, sq_dyn_friction *c)
+static void read_law(sq_ctx *ctx, int *nomem, sq_config *cfg, const char *sec, sq_dyn_friction *c)
 {
     int law = 0;
     sq_config_choice(cfg, sec, "law", &law, 1, 0, law_names);
@@ -252,7 +274,7 @@ static void read_law(sq_ctx *ctx, sq_config *cfg, const char *sec, sq_dyn_fricti
     const char *table = NULL;
     int has_t = sq_config_string(cfg, sec, "table", &table, c->law == SQ_DYN_LAW_TABLE, NULL);
     if (has_t > 0 && c->law == SQ_DYN_LAW_TABLE &&
-        read_table(ctx, cfg, sec, "table", table, "velocity_m_s", "mu", &c->ntable, &c->table_v,
+        read_table(ctx, nomem, cfg, sec, "table", table, "velocity_m_s", "mu", &c->ntable, &c->table_v,
                    &c->table_mu) == 0) {
         if (c->table_v[0] != 0 || c->table_mu[0] < 0)
             sq_config_problem(cfg, sec, "table",
@@ -272,12 +294,12 @@ static void read_law(sq_ctx *ctx, sq_config *cfg, const char *sec, sq_dyn_fricti
                           c->mu_s, sec, c->mu_k);
 }
 
-static void read_frictions(sq_ctx *ctx, sq_config *cfg, sq_dyn_model *m)
+static void read_frictions(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model *m)
 {
     for (size_t i = 0; i < m->nfriction; i++) {
         const char *sec = sq_config_section(cfg, "friction", i);
         sq_dyn_friction *c = &m->frictions[i];
-        c->name = sq_strdup(sq_config_section_label(sec));
+        c->name = lstrdup(ctx, nomem, sq_config_section_label(sec));
         const char *s = NULL, *cn = NULL;
         c->counter = SQ_DYN_GROUND;
         if (sq_config_string(cfg, sec, "slider", &s, 1, NULL) > 0)
@@ -294,13 +316,14 @@ static void read_frictions(sq_ctx *ctx, sq_config *cfg, sq_dyn_model *m)
             c->slider = 0;
         sq_config_real(cfg, sec, "speed", &c->speed, SQ_ANY_OR(0, "m/s"));
         sq_config_real(cfg, sec, "normal_preload", &c->preload, SQ_ANY_OR(0, "N"));
-        read_normal(cfg, m, sec, c);
-        read_law(ctx, cfg, sec, c);
+        read_normal(ctx, nomem, cfg, m, sec, c);
+        read_law(ctx, nomem, cfg, sec, c);
     }
 }
 
 /* "x1 x2" flags over dofs; absent = all. */
-static void read_flags(sq_config *cfg, const sq_dyn_model *m, const char *key, int *flags)
+static void read_flags(sq_ctx *ctx, int *nomem, sq_config *cfg, const sq_dyn_model *m,
+                       const char *key, int *flags)
 {
     const char *val = NULL;
     if (sq_config_string(cfg, "simulate", key, &val, 0, NULL) <= 0) {
@@ -308,7 +331,9 @@ static void read_flags(sq_config *cfg, const sq_dyn_model *m, const char *key, i
             flags[i] = 1;
         return;
     }
-    char *copy = sq_strdup(val), *tok[256];
+    char *copy = lstrdup(ctx, nomem, val), *tok[256];
+    if (!copy)
+        return;
     size_t n = tokens(copy, tok, 256);
     for (size_t k = 0; k < n && k < 256; k++) {
         int i = want_dof(cfg, m, "simulate", key, tok[k]);
@@ -321,13 +346,13 @@ static void read_flags(sq_config *cfg, const sq_dyn_model *m, const char *key, i
 }
 
 /* "initial = x1=0.1 x1'=0": displacements and velocities. */
-static void read_initial(sq_config *cfg, sq_dyn_model *m)
+static void read_initial(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model *m)
 {
     const char *val = NULL;
     if (sq_config_string(cfg, "simulate", "initial", &val, 0, NULL) <= 0)
         return;
     char *copy = NULL, **tok = NULL;
-    size_t n = split_list(val, &copy, &tok);
+    size_t n = split_list(ctx, nomem, val, &copy, &tok);
     for (size_t k = 0; k < n; k++) {
         char *eq = strchr(tok[k], '=');
         char *end = NULL;
@@ -353,7 +378,7 @@ static void read_initial(sq_config *cfg, sq_dyn_model *m)
 
 static const char *const method_names[] = {"adaptive", "rk4", NULL};
 
-static void read_simulate(sq_config *cfg, sq_dyn_model *m)
+static void read_simulate(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model *m)
 {
     int have = sq_config_has_section(cfg, "simulate");
     m->duration = NAN;
@@ -375,9 +400,9 @@ static void read_simulate(sq_config *cfg, sq_dyn_model *m)
         sq_config_problem(cfg, "simulate", "time_step",
                           "time_step = %g s in [simulate] exceeds duration = %g s", m->time_step,
                           m->duration);
-    read_initial(cfg, m);
-    read_flags(cfg, m, "classify", m->classify);
-    read_flags(cfg, m, "phase", m->phase);
+    read_initial(ctx, nomem, cfg, m);
+    read_flags(ctx, nomem, cfg, m, "classify", m->classify);
+    read_flags(ctx, nomem, cfg, m, "phase", m->phase);
 }
 
 sq_status sq_dyn_load(sq_ctx *ctx, sq_config *cfg, sq_dyn_model **out)
@@ -392,32 +417,41 @@ sq_status sq_dyn_load(sq_ctx *ctx, sq_config *cfg, sq_dyn_model **out)
     m->ndamper = sq_config_count(cfg, "damper");
     m->nforce = sq_config_count(cfg, "force");
     m->nfriction = sq_config_count(cfg, "friction");
-    m->dofs = calloc(m->ndof + 1, sizeof *m->dofs);
-    m->springs = calloc(m->nspring + 1, sizeof *m->springs);
-    m->dampers = calloc(m->ndamper + 1, sizeof *m->dampers);
-    m->forces = calloc(m->nforce + 1, sizeof *m->forces);
-    m->frictions = calloc(m->nfriction + 1, sizeof *m->frictions);
-    m->x0 = calloc(m->ndof + 1, sizeof *m->x0);
-    m->v0 = calloc(m->ndof + 1, sizeof *m->v0);
-    m->classify = calloc(m->ndof + 1, sizeof *m->classify);
-    m->phase = calloc(m->ndof + 1, sizeof *m->phase);
-    if (!m->dofs || !m->springs || !m->dampers || !m->forces || !m->frictions || !m->x0 ||
-        !m->v0 || !m->classify || !m->phase) {
-        sq_dyn_model_free(m);
-        return sq_error(ctx, SQ_ERR_NOMEM, "out of memory reading the model");
-    }
+    int nomem = 0;
+    m->dofs = lcalloc(ctx, &nomem, m->ndof + 1, sizeof *m->dofs);
+    m->springs = lcalloc(ctx, &nomem, m->nspring + 1, sizeof *m->springs);
+    m->dampers = lcalloc(ctx, &nomem, m->ndamper + 1, sizeof *m->dampers);
+    m->forces = lcalloc(ctx, &nomem, m->nforce + 1, sizeof *m->forces);
+    m->frictions = lcalloc(ctx, &nomem, m->nfriction + 1, sizeof *m->frictions);
+    m->x0 = lcalloc(ctx, &nomem, m->ndof + 1, sizeof *m->x0);
+    m->v0 = lcalloc(ctx, &nomem, m->ndof + 1, sizeof *m->v0);
+    m->classify = lcalloc(ctx, &nomem, m->ndof + 1, sizeof *m->classify);
+    m->phase = lcalloc(ctx, &nomem, m->ndof + 1, sizeof *m->phase);
+    if (nomem)
+        goto nomem;
     if (m->ndof == 0)
         sq_config_problem(cfg, "dof", NULL,
                           "no [dof NAME] section: a model needs at least one degree of freedom");
-    read_dofs(cfg, m);
-    read_elements(cfg, m);
-    read_forces(ctx, cfg, m);
-    read_frictions(ctx, cfg, m);
-    read_simulate(cfg, m);
+    /* each stage needs the names of the one before (elements name dofs, contacts name
+     * elements): stop at the first allocation failure */
+    read_dofs(ctx, &nomem, cfg, m);
+    if (!nomem)
+        read_elements(ctx, &nomem, cfg, m);
+    if (!nomem)
+        read_forces(ctx, &nomem, cfg, m);
+    if (!nomem)
+        read_frictions(ctx, &nomem, cfg, m);
+    if (!nomem)
+        read_simulate(ctx, &nomem, cfg, m);
+    if (nomem)
+        goto nomem;
     if (sq_config_problem_count(cfg) > before) {
         sq_dyn_model_free(m);
         return sq_error(ctx, SQ_ERR_INPUT, "the model has errors");
     }
     *out = m;
     return SQ_OK;
+nomem:
+    sq_dyn_model_free(m);
+    return sq_error(ctx, SQ_ERR_NOMEM, "out of memory reading the model");
 }

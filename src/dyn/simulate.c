@@ -71,12 +71,15 @@ void dyn_record(const dyn_sys *S, sq_dyn_result *r, size_t k, double t, const do
 sq_status dyn_add_event(sq_ctx *ctx, sq_dyn_result *r, double t, int contact, int from, int to,
                         double x_slider)
 {
-    if ((r->nevent & (r->nevent - 1)) == 0) { /* grow at powers of two */
-        size_t cap = r->nevent ? 2 * r->nevent : 16;
-        sq_dyn_event *e = realloc(r->events, cap * sizeof *e);
+    if (r->nevent >= 16 && (r->nevent & (r->nevent - 1)) == 0) { /* grow at powers of two */
+        sq_dyn_event *e = sq_calloc(ctx, 2 * r->nevent, sizeof *e);
         if (!e)
             return sq_error(ctx, SQ_ERR_NOMEM, "out of memory recording events");
+        memcpy(e, r->events, r->nevent * sizeof *e);
+        free(r->events);
         r->events = e;
+    } else if (!r->events && !(r->events = sq_calloc(ctx, 16, sizeof *r->events))) {
+        return sq_error(ctx, SQ_ERR_NOMEM, "out of memory recording events");
     }
     r->events[r->nevent++] = (sq_dyn_event){t, contact, (sq_dyn_contact_mode)from,
                                             (sq_dyn_contact_mode)to, x_slider};
@@ -107,7 +110,10 @@ sq_status sq_dyn_simulate(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_sim_o
     if ((st = dyn_result_alloc(ctx, r, m->ndof, m->nfriction, nt)) != SQ_OK)
         goto fail;
     char names[256];
-    r->unsupported = sq_dyn_unsupported(m, names, sizeof names) > 0;
+    size_t nuns = 0;
+    if ((st = sq_dyn_unsupported(ctx, m, names, sizeof names, &nuns)) != SQ_OK)
+        goto fail;
+    r->unsupported = nuns > 0;
     if (r->unsupported)
         sq_log(ctx, SQ_LOG_WARNING,
                "dof(s) %s have no spring to ground and carry a net force: they drift for ever "

@@ -43,7 +43,11 @@ sq_status sq_dyn_stability(sq_ctx *ctx, const sq_dyn_model *m, sq_dyn_stability_
                             "friction %s: speed = 0 m/s: there is no steady sliding to linearise",
                             m->frictions[i].name);
     char names[512];
-    if (sq_dyn_unsupported(m, names, sizeof names) > 0)
+    size_t nuns = 0;
+    sq_status su = sq_dyn_unsupported(ctx, m, names, sizeof names, &nuns);
+    if (su != SQ_OK)
+        return su;
+    if (nuns > 0)
         return sq_error(ctx, SQ_ERR_INPUT,
                         "no steady-sliding equilibrium: dof(s) %s have no spring to ground and "
                         "carry a net force, so they accelerate for ever; give them a ground "

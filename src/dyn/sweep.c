@@ -22,7 +22,7 @@ sq_status sq_dyn_axis_parse(sq_ctx *ctx, const char *text, sq_dyn_axis *axis)
         return sq_error(ctx, SQ_ERR_USAGE,
                         "--vary '%s': expected section.key=START:STOP:COUNT with finite START, "
                         "STOP and COUNT in [1, 1000000]", text);
-    axis->path = malloc((size_t)(eq - text) + 1);
+    axis->path = sq_calloc(ctx, (size_t)(eq - text) + 1, 1);
     if (!axis->path)
         return sq_error(ctx, SQ_ERR_NOMEM, "out of memory");
     memcpy(axis->path, text, (size_t)(eq - text));
@@ -62,14 +62,18 @@ static double axis_value(const sq_dyn_axis *ax, size_t i)
                           : ax->start + (ax->stop - ax->start) * (double)i / (double)(ax->count - 1);
 }
 
-/* One grid point on the thread's own model copy. */
-static void eval_point(sq_ctx *tctx, sq_dyn_model *mc, const sq_dyn_sweep_spec *spec,
-                       sq_dyn_sweep_result *r, size_t p, size_t *failed)
+/* One grid point on the thread's own model copy.  A point without equilibrium or whose run
+ * fails is recorded as failed; running out of memory stops the sweep (SQ_ERR_NOMEM). */
+static sq_status eval_point(sq_ctx *tctx, sq_dyn_model *mc, const sq_dyn_sweep_spec *spec,
+                            sq_dyn_sweep_result *r, size_t p, size_t *failed)
 {
     sq_dyn_stability_result *s = NULL;
     r->max_real[p] = r->frequency_hz[p] = NAN;
     r->stable[p] = -1;
-    if (sq_dyn_stability(tctx, mc, &s) == SQ_OK) {
+    sq_status st = sq_dyn_stability(tctx, mc, &s);
+    if (st == SQ_ERR_NOMEM)
+        return st;
+    if (st == SQ_OK) {
         r->max_real[p] = s->max_real;
         r->stable[p] = s->stable;
         double best = -INFINITY;
@@ -83,16 +87,16 @@ static void eval_point(sq_ctx *tctx, sq_dyn_model *mc, const sq_dyn_sweep_spec *
     }
     sq_dyn_stability_free(s);
     if (!spec->simulate)
-        return;
+        return SQ_OK;
     sq_dyn_sim_options o = sq_dyn_sim_defaults();
     o.keep_history = 0;
     o.spectrum = 0;
     sq_dyn_result *res = NULL;
     r->classification[p] = -1;
     r->amplitude[p] = r->period_s[p] = NAN;
-    if (sq_dyn_simulate(tctx, mc, &o, &res) != SQ_OK) {
+    if ((st = sq_dyn_simulate(tctx, mc, &o, &res)) != SQ_OK) {
         (*failed)++;
-        return;
+        return st == SQ_ERR_NOMEM ? st : SQ_OK;
     }
     r->classification[p] = (int)res->classification;
     r->period_s[p] = res->period_s;
@@ -102,6 +106,7 @@ static void eval_point(sq_ctx *tctx, sq_dyn_model *mc, const sq_dyn_sweep_spec *
             amp = fmax(amp, res->amplitude[j]);
     r->amplitude[p] = amp;
     sq_dyn_result_free(res);
+    return SQ_OK;
 }
 
 static sq_status alloc_result(sq_ctx *ctx, const sq_dyn_sweep_spec *spec, sq_dyn_sweep_result *r)
@@ -196,7 +201,9 @@ sq_status sq_dyn_sweep(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_sweep_sp
         threads = omp_get_max_threads();
 #pragma omp parallel num_threads(threads) reduction(+ : failed)
     {
-        sq_ctx *tctx = sq_ctx_create();
+        /* a context per thread (a context is not thread-safe); one thread runs in the
+         * caller's, so its allocations and messages are the caller's */
+        sq_ctx *tctx = threads == 1 ? ctx : sq_ctx_create();
         sq_dyn_model *mc = tctx ? sq_dyn_model_copy(tctx, m) : NULL;
         double *f[2] = {NULL, NULL};
         if (!mc || resolve(tctx, mc, spec, f) != SQ_OK) {
@@ -213,7 +220,12 @@ sq_status sq_dyn_sweep(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_sweep_sp
             *f[0] = r->value0[p / r->n1];
             if (f[1])
                 *f[1] = r->value1[p % r->n1];
-            eval_point(tctx, mc, spec, r, p, &failed);
+            if (eval_point(tctx, mc, spec, r, p, &failed) == SQ_ERR_NOMEM) {
+#pragma omp atomic write
+                nomem = 1;
+#pragma omp atomic write
+                cancel = 1;
+            }
             size_t now;
 #pragma omp atomic capture
             now = ++done;
@@ -224,7 +236,8 @@ sq_status sq_dyn_sweep(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_sweep_sp
             }
         }
         sq_dyn_model_free(mc);
-        sq_ctx_free(tctx);
+        if (tctx != ctx)
+            sq_ctx_free(tctx);
     }
     if (nomem || cancel) {
         sq_dyn_sweep_free(r);
