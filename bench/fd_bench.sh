@@ -11,7 +11,8 @@ S="$(dirname "$0")/.."
 EXTRA=
 OUT="$B/fd_bench"
 if [ -n "$FD_BENCH_CFLAGS" ]; then
-  EXTRA="-I$S/src -I$S/src/plate -D_DEFAULT_SOURCE $S/src/plate/fd_*.c"
+  SS=$(sed -n 's/^SUITESPARSE_INCLUDE_DIR:[A-Z]*=//p' "$B/CMakeCache.txt")
+  EXTRA="-I$S/src -I$S/src/plate -I$SS -D_DEFAULT_SOURCE $S/src/plate/fd_*.c"
   OUT="$B/fd_bench_tuned"
 fi
 # shellcheck disable=SC2086,SC2046 # word splitting of the flag and library lists is intended

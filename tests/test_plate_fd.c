@@ -68,6 +68,15 @@ static void check_dense(sq_ctx *ctx, const sq_disc *d, size_t nr, size_t nt)
     for (size_t r = 0; r < n; r++)
         ediff = fmax(ediff, fabs(y1[r] - y2[r]));
     SQ_CHECK(ediff <= 1e-12 * ymax, "matrix-free product equals the CSR product");
+    /* mu A (mu the nodal areas, also the masses) is symmetric for every edge, free included */
+    double kmax = 0, kasym = 0;
+    for (size_t r = 0; r < n; r++)
+        for (size_t c = 0; c < n; c++) {
+            double krc = m->area[r / nt] * dense[r * n + c], kcr = m->area[c / nt] * dense[c * n + r];
+            kmax = fmax(kmax, fabs(krc));
+            kasym = fmax(kasym, fabs(krc - kcr));
+        }
+    SQ_CHECK(kasym <= 1e-13 * kmax, "area-weighted operator is symmetric");
     LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'N', (lapack_int)n, dense, (lapack_int)n, wr, wi, NULL,
                   1, NULL, 1);
     qsort(wr, n, sizeof *wr, cmp);
@@ -192,6 +201,9 @@ int main(void)
     sq_disc ff = half;
     ff.inner_edge = SQ_EDGE_FREE;
     check_dense(ctx, &ff, 6, 6);
+    sq_disc sf = half;
+    sf.inner_edge = SQ_EDGE_SIMPLY_SUPPORTED;
+    check_dense(ctx, &sf, 7, 6);
 
     /* 5. A solid disc is refused with a clear message. */
     sq_disc solid = rotor;

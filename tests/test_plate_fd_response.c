@@ -1,5 +1,5 @@
 /* test_plate_fd_response.c: forced response of the finite-difference plate: discrete energy
- * conservation (central difference and Newmark), the explicit stability limit, the static
+ * conservation (central difference and Newmark, held and free edges), the explicit stability limit, the static
  * uniform load against the axisymmetric closed form, the damped response settling on the
  * static solution, and the hammer spectrum peaking at the operator's own frequencies. */
 #include <lapacke.h>
@@ -261,6 +261,21 @@ int main(void)
     SQ_CHECK(ecd < 1e-9, "central difference conserves its discrete energy");
     SQ_CHECK(enm < 1e-9, "trapezoidal rule conserves energy");
     sq_fd_free(m);
+    /* free edges: the operator is the Hessian of a discrete energy, so mu A is symmetric and
+     * the same energies are conserved (the ghost-node free edge drifted by ~1e-3) */
+    sq_disc ffd = rotor, cfd = rotor;
+    ffd.inner_edge = SQ_EDGE_FREE;
+    const sq_disc *freed[2] = {&cfd, &ffd};
+    for (int k = 0; k < 2; k++) {
+        m = make(ctx, freed[k], 9, 16);
+        double fcd = energy_drift(ctx, m, SQ_FD_CENTRAL_DIFFERENCE);
+        double fnm = energy_drift(ctx, m, SQ_FD_NEWMARK);
+        printf("energy drift, %s: central difference %.3g, Newmark %.3g\n",
+               k ? "free-free" : "clamped-free", fcd, fnm);
+        SQ_CHECK(fcd < 1e-9, "free edge: central difference conserves its discrete energy");
+        SQ_CHECK(fnm < 1e-9, "free edge: trapezoidal rule conserves energy");
+        sq_fd_free(m);
+    }
     stability(ctx);
     double e21 = static_error(ctx, 21, 1e3), e41 = static_error(ctx, 41, 1e3);
     printf("uniform load: max error / w(a) %.3g (21 nodes), %.3g (41 nodes)\n", e21, e41);

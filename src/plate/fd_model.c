@@ -69,11 +69,6 @@ sq_status sq_fd_create(sq_ctx *ctx, const sq_disc *disc, const sq_fd_grid *grid,
                         "circumferential_nodes >= 3 (got %zu x %zu)",
                         grid->radial_nodes, grid->circumferential_nodes);
     double dr = (a - b) / (double)(grid->radial_nodes - 1);
-    if (disc->inner_edge == SQ_EDGE_FREE && !(b > 1.5 * dr))
-        return sq_error(ctx, SQ_ERR_INPUT,
-                        "fd: a free inner edge needs two ghost rings inside r = %g m: radial "
-                        "spacing %g m must be below inner_radius / 1.5 = %g m (more radial_nodes)",
-                        b, dr, b / 1.5);
     sq_fd_model *m = sq_calloc(ctx, 1, sizeof *m);
     if (!m)
         return SQ_ERR_NOMEM;

@@ -160,6 +160,137 @@ static void laplacian(ctx_t *c, const form *F, long k, form *out)
     form_add(c, out, 1 / (r * r), &F[X(k)], 1);
 }
 
+/* --- Free edges: the operator from the discrete energy ---------------------------------
+ *
+ * With a free edge the ghost nodes of M_r = V_r = 0 leave mu A about 3% non-symmetric.
+ * Instead the stiffness K = mu A is the Hessian of a discrete strain energy, symmetric by
+ * construction (docs/theory-fd.md, "Free edges"):
+ *
+ *   U / D = 1/2 sum_k mu_k (L w)_k^2 - (1 - nu)/2 sum_edges d sum_j dth [w_r^2
+ *           + 2 w_r w_thth / R + w_th^2 / R^2],
+ *
+ * the (1 - nu) Gauss-curvature term of the plate energy integrated to the edges (d = +1 at
+ * r = a, -1 at r = b).  The free edges' conditions then come out of the variational
+ * principle.  At a held edge the ring's (L w)_e is the ghost-node one and its weight is chosen
+ * so that the rows there equal the ghost-node scheme's. */
+
+/* K[p] += wt (f g^T + g f^T) / 2 over the unknowns, as polynomials in s. */
+static void add_sym(sq_fd_model *m, double *K[3], double wt, const form *f, const form *g)
+{
+    long i0 = (long)m->i0, i1 = (long)m->i1;
+    size_t nu = m->nu;
+    for (int a = 0; a < WIN; a++)
+        for (int b = 0; b < WIN; b++) {
+            long ka = f->lo + a, kb = g->lo + b;
+            if (ka < i0 || ka > i1 || kb < i0 || kb > i1)
+                continue;
+            for (int p = 0; p < NP; p++)
+                for (int q = 0; p + q <= 2; q++) {
+                    double v = 0.5 * wt * f->c[a][p] * g->c[b][q];
+                    if (v == 0)
+                        continue;
+                    K[p + q][(size_t)(ka - i0) * nu + (size_t)(kb - i0)] += v;
+                    K[p + q][(size_t)(kb - i0) * nu + (size_t)(ka - i0)] += v;
+                }
+        }
+}
+
+/* w_r at a free edge node e by the second-order one-sided difference (outward step d). */
+static void edge_slope(ctx_t *c, const form *W, long e, long d, form *out)
+{
+    double g = (double)d / (2 * c->m->dr);
+    form_init(out, e);
+    form_add(c, out, 3 * g, &W[X(e)], 0);
+    form_add(c, out, -4 * g, &W[X(e - d)], 0);
+    form_add(c, out, g, &W[X(e - 2 * d)], 0);
+}
+
+/* (L w)_e at a free edge node: w_rr by the three-point difference centred one ring inside
+ * (first order, but it fills only a half cell of the energy, so the energy keeps second order),
+ * w_r from edge_slope, and the theta term. */
+static void edge_laplacian(ctx_t *c, const form *W, long e, long d, form *out)
+{
+    const sq_fd_model *m = c->m;
+    double h2 = m->dr * m->dr, r = rad(m, (double)e);
+    form slope;
+    edge_slope(c, W, e, d, &slope);
+    form_init(out, e);
+    form_add(c, out, 1 / h2, &W[X(e)], 0);
+    form_add(c, out, -2 / h2, &W[X(e - d)], 0);
+    form_add(c, out, 1 / h2, &W[X(e - 2 * d)], 0);
+    form_add(c, out, 1 / r, &slope, 0);
+    form_add(c, out, 1 / (r * r), &W[X(e)], 1);
+}
+
+/* The edge term of the energy at a free edge e: K -= d (1 - nu) dth [g g^T + (2/R) sym(g, s e)
+ * - (1/R^2) sym(e, s e)], with g the slope form and e the unit form of the edge ring. */
+static void edge_energy(ctx_t *c, sq_fd_model *m, double *K[3], const form *W, long e, long d)
+{
+    double R = rad(m, (double)e), f = -(double)d * (1 - m->disc.material.poisson_ratio) * m->dtheta;
+    form g, u;
+    edge_slope(c, W, e, d, &g);
+    form_unit(&u, e);
+    add_sym(m, K, f, &g, &g);
+    form su;
+    form_init(&su, e);
+    form_add(c, &su, 1, &u, 1);
+    add_sym(m, K, 2 * f / R, &g, &su);
+    add_sym(m, K, -f / (R * R), &u, &su);
+}
+
+static sq_status energy_radial(sq_ctx *ctx, ctx_t *c, sq_fd_model *m, form *W)
+{
+    long nr = (long)m->nr;
+    double dr = m->dr, dth = m->dtheta;
+    size_t nu = m->nu;
+    double *K[3] = {m->radial[0], m->radial[1], m->radial[2]};
+    for (long k = 0; k < nr; k++) {
+        int inner = k == 0, outer = k == nr - 1;
+        sq_edge type = inner ? m->disc.inner_edge : m->disc.outer_edge;
+        long d = inner ? -1 : 1;
+        form L;
+        double mu;
+        if ((inner || outer) && type == SQ_EDGE_FREE) {
+            edge_laplacian(c, W, k, d, &L);
+            mu = rad(m, (double)k) * dr * dth / 2;
+        } else if (inner || outer) {
+            /* held edge: (L w)_e couples only to the ring inside, w_(e-d); the weight makes
+             * mu_e L_(e,e-d) = mu_(e-d) L_(e-d,e) = r_(e-d/2) dth / dr, i.e. the ghost scheme's rows */
+            laplacian(c, W, k, &L);
+            double le = L.c[k - d - L.lo][0];
+            for (int q = 0; q < WIN; q++)
+                for (int p = 0; p < NP; p++)
+                    if (L.c[q][p] != 0 && (L.lo + q != k - d || p != 0))
+                        return sq_error(ctx, SQ_ERR_INTERNAL,
+                                        "fd: held-edge Laplacian couples beyond its neighbour");
+            if (le == 0)
+                return sq_error(ctx, SQ_ERR_INTERNAL, "fd: held-edge Laplacian vanishes");
+            mu = rad(m, (double)k - 0.5 * (double)d) * dth / (dr * le);
+        } else {
+            laplacian(c, W, k, &L);
+            mu = rad(m, (double)k) * dr * dth;
+        }
+        add_sym(m, K, mu, &L, &L);
+    }
+    if (m->disc.inner_edge == SQ_EDGE_FREE)
+        edge_energy(c, m, K, W, 0, -1);
+    if (m->disc.outer_edge == SQ_EDGE_FREE)
+        edge_energy(c, m, K, W, nr - 1, 1);
+    /* A = mu^-1 K, mu the nodal areas (half at a free edge), which are also the masses */
+    for (int p = 0; p < 3; p++)
+        for (size_t a = 0; a < nu; a++)
+            for (size_t b = 0; b < nu; b++) {
+                if (b + 2 < a || a + 2 < b) {
+                    if (K[p][a * nu + b] != 0)
+                        return sq_error(ctx, SQ_ERR_INTERNAL, "fd: energy stencil too wide");
+                    continue;
+                }
+                K[p][a * nu + b] /= m->area[a];
+            }
+    return c->overflow ? sq_error(ctx, SQ_ERR_INTERNAL, "fd: a stencil outgrew its window")
+                       : SQ_OK;
+}
+
 sq_status sq_fd_build_radial(sq_ctx *ctx, sq_fd_model *m)
 {
     long nr = (long)m->nr;
@@ -177,9 +308,18 @@ sq_status sq_fd_build_radial(sq_ctx *ctx, sq_fd_model *m)
         else
             form_init(&W[X(k)], k);
     }
-    sq_status st = edge(ctx, &c, W, 0, -1, m->disc.inner_edge);
-    if (st == SQ_OK)
+    int energy = m->disc.inner_edge == SQ_EDGE_FREE || m->disc.outer_edge == SQ_EDGE_FREE;
+    sq_status st = SQ_OK;
+    if (!(energy && m->disc.inner_edge == SQ_EDGE_FREE))
+        st = edge(ctx, &c, W, 0, -1, m->disc.inner_edge);
+    if (st == SQ_OK && !(energy && m->disc.outer_edge == SQ_EDGE_FREE))
         st = edge(ctx, &c, W, nr - 1, +1, m->disc.outer_edge);
+    if (st == SQ_OK && energy) {
+        st = energy_radial(ctx, &c, m, W);
+        free(W);
+        free(L);
+        return st;
+    }
     long i0 = (long)m->i0, i1 = (long)m->i1;
     for (long k = i0 - 1; st == SQ_OK && k <= i1 + 1; k++)
         laplacian(&c, W, k, &L[X(k)]);
