@@ -1,13 +1,14 @@
-/* fd_stencil.c: the polar biharmonic lap_h(lap_h w) by central differences with ghost
- * nodes for clamped, simply supported and free edges (derivation: docs/theory-fd.md;
- * edge conditions after Timoshenko & Woinowsky-Krieger, Theory of Plates and Shells, 1959,
- * sec. 62, and Leissa, NASA SP-160, eq. 2.5-2.8).
+/* fd_stencil.c: the polar biharmonic lap_h(lap_h w) by central differences, with ghost nodes
+ * for clamped and simply supported edges (Timoshenko & Woinowsky-Krieger, Theory of Plates and
+ * Shells, 1959, sec. 62) and, with a free edge, as the Hessian of a discrete form of the plate's
+ * strain energy (Leissa, Vibration of Plates, NASA SP-160, 1969, ch. 1): derivation in
+ * docs/theory-fd.md.
  *
  * Every grid quantity is a linear form in the nodal deflections of one ray whose
  * coefficients are polynomials in s, the symbol of the periodic theta second difference
  * T = delta_theta^2 / dtheta^2.  Because the scheme is invariant under rotation by dtheta,
- * the 2-D operator is exactly sum_p radial[p] (x) T^p, and ghost values that depend on
- * theta neighbours (the twisting term of V_r) are just higher powers of s. */
+ * the 2-D operator is exactly sum_p radial[p] (x) T^p, and the theta terms of the energy
+ * (twist, w_thth) are just powers of s. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -96,34 +97,10 @@ static void moment(ctx_t *c, const form *W, long e, form *out)
     form_add(c, out, nu / (r * r), &W[X(e)], 1);
 }
 
-/* V_r / (-D) = w_rrr + w_rr / r - w_r / r^2 + (2 - nu) w_rthth / r^2 - (3 - nu) w_thth / r^3
- * (Kirchhoff effective shear Q_r + (1/r) dM_rth/dth) at edge node e. */
-static void shear(ctx_t *c, const form *W, long e, form *out)
-{
-    const sq_fd_model *m = c->m;
-    double dr = m->dr, r = rad(m, (double)e), nu = m->disc.material.poisson_ratio;
-    double d3 = 1 / (2 * dr * dr * dr);
-    form_init(out, e);
-    form_add(c, out, d3, &W[X(e + 2)], 0);
-    form_add(c, out, -2 * d3, &W[X(e + 1)], 0);
-    form_add(c, out, 2 * d3, &W[X(e - 1)], 0);
-    form_add(c, out, -d3, &W[X(e - 2)], 0);
-    form_add(c, out, 1 / (r * dr * dr), &W[X(e + 1)], 0);
-    form_add(c, out, -2 / (r * dr * dr), &W[X(e)], 0);
-    form_add(c, out, 1 / (r * dr * dr), &W[X(e - 1)], 0);
-    form_add(c, out, -1 / (2 * dr * r * r), &W[X(e + 1)], 0);
-    form_add(c, out, 1 / (2 * dr * r * r), &W[X(e - 1)], 0);
-    double tw = (2 - nu) / (r * r * 2 * dr);
-    form_add(c, out, tw, &W[X(e + 1)], 1);
-    form_add(c, out, -tw, &W[X(e - 1)], 1);
-    form_add(c, out, -(3 - nu) / (r * r * r), &W[X(e)], 1);
-}
-
-/* Edge node e with outward step d (-1 inner, +1 outer): fill W at e, e + d, e + 2d. */
+/* Held edge node e with outward step d (-1 inner, +1 outer): fill W at e and the ghost e + d. */
 static sq_status edge(sq_ctx *ctx, ctx_t *c, form *W, long e, long d, sq_edge type)
 {
     form cond;
-    sq_status st;
     switch (type) {
     case SQ_EDGE_CLAMPED: /* w = 0, w_r = (w_(e+1) - w_(e-1)) / 2 dr = 0 */
         form_init(&W[X(e)], e);
@@ -134,14 +111,8 @@ static sq_status edge(sq_ctx *ctx, ctx_t *c, form *W, long e, long d, sq_edge ty
         form_unit(&W[X(e + d)], e + d);
         moment(c, W, e, &cond);
         return solve_ghost(ctx, c, W, &cond, e + d);
-    case SQ_EDGE_FREE: /* M_r = 0 gives the first ghost, then V_r = 0 the second */
-        form_unit(&W[X(e + d)], e + d);
-        moment(c, W, e, &cond);
-        if ((st = solve_ghost(ctx, c, W, &cond, e + d)) != SQ_OK)
-            return st;
-        form_unit(&W[X(e + 2 * d)], e + 2 * d);
-        shear(c, W, e, &cond);
-        return solve_ghost(ctx, c, W, &cond, e + 2 * d);
+    case SQ_EDGE_FREE: /* no ghosts: free edges come from the energy (energy_radial) */
+        return SQ_OK;
     }
     return sq_error(ctx, SQ_ERR_INTERNAL, "fd: unknown edge type %d", (int)type);
 }
@@ -308,13 +279,10 @@ sq_status sq_fd_build_radial(sq_ctx *ctx, sq_fd_model *m)
         else
             form_init(&W[X(k)], k);
     }
-    int energy = m->disc.inner_edge == SQ_EDGE_FREE || m->disc.outer_edge == SQ_EDGE_FREE;
-    sq_status st = SQ_OK;
-    if (!(energy && m->disc.inner_edge == SQ_EDGE_FREE))
-        st = edge(ctx, &c, W, 0, -1, m->disc.inner_edge);
-    if (st == SQ_OK && !(energy && m->disc.outer_edge == SQ_EDGE_FREE))
+    sq_status st = edge(ctx, &c, W, 0, -1, m->disc.inner_edge);
+    if (st == SQ_OK)
         st = edge(ctx, &c, W, nr - 1, +1, m->disc.outer_edge);
-    if (st == SQ_OK && energy) {
+    if (st == SQ_OK && (m->disc.inner_edge == SQ_EDGE_FREE || m->disc.outer_edge == SQ_EDGE_FREE)) {
         st = energy_radial(ctx, &c, m, W);
         free(W);
         free(L);
