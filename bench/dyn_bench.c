@@ -64,6 +64,14 @@ static double cpu_now(void)
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
+/* CPU time of the whole process (all threads). */
+static double process_cpu(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
 static double now(void)
 {
     struct timespec ts;
@@ -176,22 +184,27 @@ int main(int argc, char **argv)
     sq_dyn_axis_parse(ctx, "friction pad_disc.beta=0:0.5:100", &spec.axis[0]);
     sq_dyn_axis_parse(ctx, "damper c1.damping=0.01:0.5:100", &spec.axis[1]);
     spec.naxis = 2;
-    double wall[2] = {INFINITY, INFINITY};
+    double wall[2] = {INFINITY, INFINITY}, pcpu[2] = {0, 0};
     for (int round = 0; round < rounds; round++)
         for (int th = 1; th <= 2; th++) {
             sq_dyn_sweep_result *r = NULL;
             sq_ctx_set_threads(ctx, th);
-            double t0 = now();
+            double t0 = now(), c0 = process_cpu();
             if (sq_dyn_sweep(ctx, m, &spec, &r) != SQ_OK) {
                 fprintf(stderr, "%s\n", sq_ctx_last_error(ctx));
                 return 1;
             }
-            wall[th - 1] = fmin(wall[th - 1], now() - t0);
+            double dt = now() - t0;
+            if (dt < wall[th - 1]) {
+                wall[th - 1] = dt;
+                pcpu[th - 1] = process_cpu() - c0;
+            }
             sq_dyn_sweep_free(r);
         }
     load_average(load, sizeof load);
     printf("100 x 100 stability sweep, best of %d: %.3f s on 1 thread, %.3f s on 2 (speed-up "
-           "%.2f); load average %s", rounds, wall[0], wall[1], wall[0] / wall[1], load);
+           "%.2f); CPU time of those runs %.3f s and %.3f s; load average %s", rounds, wall[0],
+           wall[1], wall[0] / wall[1], pcpu[0], pcpu[1], load);
     sq_dyn_axis_clear(&spec.axis[0]);
     sq_dyn_axis_clear(&spec.axis[1]);
     sq_dyn_model_free(m);
