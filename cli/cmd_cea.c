@@ -81,6 +81,17 @@ static void print_table(const sq_cea_result *r)
                    r->tracks[t].critical_hz,
                    r->tracks[t].unstable_at_start ? "  (unstable at the start)" : "");
         }
+    for (size_t m = 0; m < r->nmerges; m++) {
+        const sq_cea_merge *g = &r->merges[m];
+        if (m == 0)
+            printf("\nmerging pairs (zoom of each onset, cea_merge.csv):\n");
+        printf("  track %zu: mu = %.6g at %.1f Hz", g->track, g->critical_mu, g->critical_hz);
+        if (g->basis_mode[0] >= 0 && g->basis_mode[1] >= 0)
+            printf(": real modes %ld (%.2f Hz) and %ld (%.2f Hz) merge", g->basis_mode[0] + 1,
+                   r->basis_hz[g->basis_mode[0]], g->basis_mode[1] + 1,
+                   r->basis_hz[g->basis_mode[1]]);
+        printf("\n");
+    }
     if (isnan(r->critical_mu))
         printf("No unstable mode in the friction range: critical_mu = none\n");
     else
@@ -107,6 +118,27 @@ static cJSON *to_json(const sq_cea_result *r)
             cJSON_AddBoolToObject(o, "unstable_at_start", r->tracks[t].unstable_at_start);
             cJSON_AddItemToArray(tracks, o);
         }
+    cJSON *merges = cJSON_AddArrayToObject(doc, "merges");
+    for (size_t m = 0; m < r->nmerges; m++) {
+        const sq_cea_merge *g = &r->merges[m];
+        cJSON *o = cJSON_CreateObject();
+        cJSON_AddNumberToObject(o, "track", (double)g->track);
+        sq_cli_json_number(o, "critical_mu", g->critical_mu);
+        sq_cli_json_number(o, "frequency_hz", g->critical_hz);
+        cJSON *bm = cJSON_AddArrayToObject(o, "basis_modes");
+        for (int i = 0; i < 2 && g->basis_mode[0] >= 0 && g->basis_mode[1] >= 0; i++)
+            cJSON_AddItemToArray(bm, cJSON_CreateNumber((double)g->basis_mode[i] + 1));
+        cJSON *pts = cJSON_AddArrayToObject(o, "points");
+        for (size_t q = 0; q < g->count; q++) {
+            cJSON *p = cJSON_CreateObject();
+            cJSON_AddNumberToObject(p, "mu", g->mu[q]);
+            double f[2] = {g->hz[0][q], g->hz[1][q]}, sg[2] = {g->sigma[0][q], g->sigma[1][q]};
+            cJSON_AddItemToObject(p, "frequency_hz", cJSON_CreateDoubleArray(f, 2));
+            cJSON_AddItemToObject(p, "real", cJSON_CreateDoubleArray(sg, 2));
+            cJSON_AddItemToArray(pts, p);
+        }
+        cJSON_AddItemToArray(merges, o);
+    }
     cJSON *timing = cJSON_AddObjectToObject(doc, "time_s");
     cJSON_AddNumberToObject(timing, "real_modes", r->time_basis_s);
     cJSON_AddNumberToObject(timing, "sweep", r->time_sweep_s);
@@ -205,8 +237,9 @@ const sq_cli_command sq_cmd_cea = {
     "from [matrices] (Matrix Market) or the disc-pad model ([disc], [mesh], [pad inner],\n"
     "[pad outer], [contact], [support]).  Reports every complex mode s = sigma + i omega\n"
     "(frequency Hz, real part 1/s, damping ratio -sigma/|s|), tracks modes by MAC and the\n"
-    "critical friction (bisection to 1e-6).  --out writes cea_modes.csv, cea_steps.csv,\n"
-    "cea_critical.csv, cea_basis.csv, cea_frequency.png and cea_real.png.",
+    "critical friction (bisection to 1e-6), and zooms each onset on the merging pair.\n"
+    "--out writes cea_modes.csv, cea_steps.csv, cea_critical.csv, cea_basis.csv,\n"
+    "cea_merge.csv, cea_frequency.png, cea_real.png, cea_merge.png, cea_merge_real.png.",
     options,
     1,
     1,

@@ -49,11 +49,52 @@ static sq_cea_system *system_of(sq_ctx *ctx, size_t n, const double *M, const do
     return sys;
 }
 
-/* Two-DOF mode coupling (Hoffmann et al., J. Sound Vib. 2002; issue 5):
+/* Two-DOF mode coupling (Hoffmann, Fischer, Allgaier and Gaul, Mech. Res. Commun. 29, 2002;
+ * issue 5):
  * M = m I, K + mu F = [[k11, k12 - mu k3], [k21, k22]].  The eigenvalues lambda = -m s^2 of
  * K + mu F are (k11 + k22)/2 +- sqrt(((k11 - k22)/2)^2 + (k12 - mu k3) k21); they merge
  * and turn complex (one s with sigma > 0) where the root's argument vanishes:
  * mu_c = ((k11 - k22)^2 + 4 k12 k21) / (4 k21 k3). */
+/* The zoom of the onset against the closed form: at every point both members are the roots
+ * s = i sqrt(lambda_-+ / m), lambda = a -+ sqrt(disc(mu)), disc = ((k11 - k22)/2)^2 +
+ * (k12 - mu k3) k21; past mu_c (disc < 0) member 0 is the growing one, s0 = sigma + i omega,
+ * and member 1 its mirror -sigma + i omega.  Tolerance ~100 eps |s| (dgeev's backward error),
+ * amplified near the coalescence by the eigenvalue condition |s| / gap (gap = |s0 - s1|,
+ * first-order perturbation of a nearly defective pair); at the merge itself (gap -> 0) the
+ * error is of order sqrt(eps) |s| = 1.5e-8 |s|.  The zoom's middle point is the bisected
+ * mu_c, within 2e-7 of the exact 0.4: there gap = 2e-4 |s|. */
+static void merge_closed_form(const sq_cea_result *r, double m, double k11, double k22,
+                              double k12, double k21, double k3)
+{
+    SQ_CHECK(r->nmerges == 1, "one onset zoomed");
+    if (r->nmerges != 1)
+        return;
+    const sq_cea_merge *g = &r->merges[0];
+    SQ_CHECK(g->track == r->critical_track && g->count == 41, "the critical track, 41 points");
+    SQ_CHECK(g->basis_mode[0] == 0 && g->basis_mode[1] == 1,
+             "the two real modes (1 and 2) merge");
+    double h = (r->steps[1].mu - r->steps[0].mu);
+    SQ_CHECK_REL(g->mu[0], g->critical_mu - h, 1e-12, "window from mu_c - one sweep spacing");
+    SQ_CHECK_REL(g->mu[g->count - 1], g->critical_mu + h, 1e-12, "window to mu_c + spacing");
+    double a = 0.5 * (k11 + k22), worst = 0;
+    for (size_t q = 0; q < g->count; q++) {
+        double disc = 0.25 * (k11 - k22) * (k11 - k22) + (k12 - g->mu[q] * k3) * k21;
+        double complex root = disc >= 0 ? sqrt(disc) : I * sqrt(-disc);
+        double complex s0 = I * csqrt((a - root) / m), s1 = I * csqrt((a + root) / m);
+        if (disc < 0) {
+            s0 = fabs(creal(s0)) + I * fabs(cimag(s0)); /* the growing root */
+            s1 = -creal(s0) + I * cimag(s0);            /* its mirror */
+        }
+        double gap = cabs(s0 - s1), mag = cabs(s0);
+        double tol = 2e-14 * mag * fmax(1, mag / gap) + (gap < 1e-6 * mag ? 3e-8 * mag : 0);
+        double e = fmax(cabs(g->sigma[0][q] + I * 2 * PI * g->hz[0][q] - s0),
+                        cabs(g->sigma[1][q] + I * 2 * PI * g->hz[1][q] - s1));
+        worst = fmax(worst, e / tol);
+        SQ_CHECK(e <= tol, "zoom point = closed-form root pair");
+    }
+    printf("zoom vs closed form: worst error / tolerance %.3g\n", worst);
+}
+
 static void two_dof(sq_ctx *ctx, double k12, double k21, sq_cea_method method)
 {
     const double m = 2.0, k11 = 4e6, k22 = 6e6, k3 = 5e6;
@@ -114,6 +155,7 @@ static void two_dof(sq_ctx *ctx, double k12, double k21, sq_cea_method method)
         SQ_CHECK(r.ntracks == 2, "two tracks through the coalescence");
         /* Instability index = the positive sigma. */
         SQ_CHECK_REL(last->instability_index, creal(s), 1e-9, "instability index");
+        merge_closed_form(&r, m, k11, k22, k12, k21, k3);
     }
     sq_cea_result_free(&r);
     sq_cea_system_free(sys);

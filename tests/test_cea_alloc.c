@@ -1,8 +1,9 @@
 /* test_cea_alloc.c: every error path of the CEA frees what it allocated (DESIGN.md
  * convention 5, CSparse Tcov style): each sq_calloc in turn is made to fail over the
  * [matrices] path (the two-DOF example examples/cea-2dof read from its Matrix Market files),
- * a 3-step friction sweep with tracking and critical-mu bisection, and the CSV tables; only
- * SQ_OK or SQ_ERR_NOMEM may come back.  ctest also runs it under valgrind (leaks fail). */
+ * a 3-step friction sweep with tracking, critical-mu bisection and the zoom of the onset, and
+ * the CSV tables; only SQ_OK or SQ_ERR_NOMEM may come back.  ctest also runs it under
+ * valgrind (leaks fail). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,7 +14,8 @@
 #include "squeal/sq_io.h"
 
 /* One whole analysis as `squeal cea` does it: config, system, options, run, tables. */
-static sq_status analyse(sq_ctx *ctx, const char *text, const char *outdir, double *mu_c)
+static sq_status analyse(sq_ctx *ctx, const char *text, const char *outdir, double *mu_c,
+                         size_t *nmerges)
 {
     sq_config *cfg = NULL;
     sq_status st = sq_config_parse_string(ctx, "cea-2dof", text, &cfg);
@@ -33,8 +35,10 @@ static sq_status analyse(sq_ctx *ctx, const char *text, const char *outdir, doub
         st = sq_cea_run(ctx, sys, &opt, &r);
         if (st == SQ_OK)
             st = sq_cea_write_tables(ctx, outdir, &r);
-        if (st == SQ_OK)
+        if (st == SQ_OK) {
             *mu_c = r.critical_mu;
+            *nmerges = r.nmerges;
+        }
         sq_cea_result_free(&r);
     }
     sq_cea_system_free(sys);
@@ -55,22 +59,26 @@ int main(void)
         *cut = '\0';
     }
     char text[4096];
-    /* mu = 0, 0.5, 1: the onset mu_c = 0.4 lies in the first interval and is bisected. */
+    /* mu = 0, 0.5, 1: the onset mu_c = 0.4 lies in the first interval and is bisected (to
+     * 1e-3, and zoomed with 3 points: the same code paths as finer ones, fewer allocations,
+     * so the test stays quick under valgrind). */
     snprintf(text, sizeof text,
              "[matrices]\nmass = %s/examples/cea-2dof/M.mtx\n"
              "stiffness = %s/examples/cea-2dof/K.mtx\n"
              "friction_stiffness = %s/examples/cea-2dof/F.mtx\n"
-             "[cea]\nmu_start = 0\nmu_stop = 1\nmu_count = 3\n",
+             "[cea]\nmu_start = 0\nmu_stop = 1\nmu_count = 3\nmu_rtol = 1e-3\n"
+             "merge_points = 3\n",
              src, src, src);
     char outdir[] = "/tmp/sq_cea_alloc_XXXXXX";
     SQ_CHECK(mkdtemp(outdir) != NULL, "temporary directory");
     sq_ctx *ctx = sq_ctx_create();
     int nomem = 0, ok = 0;
     double mu_c = NAN;
+    size_t nmerges = 0;
     /* Fail the k-th sq_calloc, k = 0, 1, ..., until the whole analysis succeeds. */
     for (long k = 0; k < 5000; k++) {
         sq_ctx_fail_alloc_after(ctx, k);
-        sq_status st = analyse(ctx, text, outdir, &mu_c);
+        sq_status st = analyse(ctx, text, outdir, &mu_c, &nmerges);
         SQ_CHECK(st == SQ_OK || st == SQ_ERR_NOMEM, "only success or out of memory");
         if (st != SQ_OK && st != SQ_ERR_NOMEM)
             fprintf(stderr, "k = %ld: status %d: %s\n", k, (int)st, sq_ctx_last_error(ctx));
@@ -85,8 +93,10 @@ int main(void)
     SQ_CHECK(nomem > 20 && ok, "allocations failed (sweep and bisection reached) and then succeeded");
     /* The surviving run still answers: mu_c = ((k11-k22)^2 + 4 k12 k21) / (4 k21 k3) = 0.4
      * for the example's k11 = 4e6, k22 = 6e6, k12 = k21 = 1e6, k3 = 5e6 (issue 5). */
-    SQ_CHECK_REL(mu_c, 0.4, 1e-6, "two-DOF closed-form critical friction after the failures");
-    const char *names[] = {"cea_modes.csv", "cea_steps.csv", "cea_critical.csv", "cea_basis.csv"};
+    SQ_CHECK_REL(mu_c, 0.4, 1e-3, "two-DOF closed-form critical friction (bisection to 1e-3)");
+    SQ_CHECK(nmerges == 1, "the onset was zoomed (its allocations were failed too)");
+    const char *names[] = {"cea_modes.csv", "cea_steps.csv", "cea_critical.csv", "cea_basis.csv",
+                           "cea_merge.csv"};
     for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
         char path[1200];
         snprintf(path, sizeof path, "%s/%s", outdir, names[i]);

@@ -134,6 +134,7 @@ static void solvers(sq_ctx *ctx)
     opt.mu_stop = 0.6;
     opt.mu_count = 4;
     opt.refine = 0;
+    opt.merge_points = 0; /* no zoom of the onsets here (41 dense QZ solves each) */
     opt.modes = sys->n; /* complete basis: the reduction is exact */
     opt.fmax_hz = 15000;
     sq_cea_result red, full;

@@ -86,6 +86,9 @@ typedef struct {
     double stability_tol;      /* unstable when sigma > stability_tol |s| (default 1e-9) */
     double mu_rtol;            /* bisection of the critical mu, relative (default 1e-6) */
     int refine;                /* 1 (default): bisect critical mu between sweep points */
+    size_t merge_points;       /* points of the zoom around each onset (sq_cea_merge), one
+                                  sweep spacing either side of the critical mu; 0 = none
+                                  (default 41) */
 } sq_cea_options;
 
 void sq_cea_defaults(sq_cea_options *opt);
@@ -124,6 +127,25 @@ typedef struct {
     size_t first_step, last_step; /* sweep steps it appears in */
 } sq_cea_track;
 
+/* The zoom of one onset of instability: a fine sweep of the track that turns unstable and
+ * its partner (the mode nearest its mirror image -sigma + i omega) over one sweep spacing
+ * either side of the critical mu, so the merging pair can be seen.  Member 0 is the one
+ * with the larger real part where either is unstable, else the lower frequency. */
+typedef struct {
+    size_t track;              /* the track that turns unstable */
+    double critical_mu;        /* its critical mu (as in the track) */
+    double critical_hz;        /* its frequency at onset, Hz */
+    size_t count;              /* zoom points, ascending mu */
+    double *mu;                /* count */
+    double *hz[2];             /* count each: frequency of member 0, 1, Hz */
+    double *sigma[2];          /* count each: real part of member 0, 1, 1/s */
+    unsigned char *unstable[2]; /* count each: 1 where the member is unstable */
+    long basis_mode[2];        /* reduced: which real modes merge (0-based): the two of
+                                  largest combined participation in the pair at the first
+                                  unstable sweep step, lower frequency first; -1 (full) */
+    double basis_share[2];     /* their mean participation in the pair there (0..1) */
+} sq_cea_merge;
+
 typedef struct {
     size_t n;                  /* degrees of freedom */
     sq_cea_method method;
@@ -138,6 +160,9 @@ typedef struct {
     double critical_mu;        /* smallest critical mu over the tracks; NAN when none */
     size_t critical_track;     /* which track (valid when critical_mu is not NAN) */
     double critical_hz;        /* its frequency at onset, Hz */
+    size_t nmerges;            /* onsets zoomed (opt.merge_points > 0), ascending critical mu:
+                                  merges[0] is the first instability */
+    sq_cea_merge *merges;
     double time_basis_s;       /* wall time of the real modal solve (reduced) */
     double time_sweep_s;       /* wall time of the sweep and refinement */
 } sq_cea_result;
@@ -168,8 +193,10 @@ sq_status sq_cea_config_system(sq_ctx *ctx, sq_config *cfg, sq_cea_system **out,
 /* ---- writers -------------------------------------------------------------------------- */
 
 /* CSV tables in dir: cea_modes.csv (every step and mode), cea_critical.csv (per track),
- * cea_basis.csv (reduced); and the plots cea_frequency.png and cea_real.png (frequency and
- * real part against mu, unstable points highlighted); svg = 1 adds .svg copies. */
+ * cea_basis.csv (reduced), cea_merge.csv (the zoom of every onset); and the plots
+ * cea_frequency.png and cea_real.png (frequency and real part against mu, unstable points
+ * highlighted), and, when there is an onset, cea_merge.png and cea_merge_real.png (the
+ * first unstable track and its partner around the critical mu); svg = 1 adds .svg copies. */
 sq_status sq_cea_write_tables(sq_ctx *ctx, const char *dir, const sq_cea_result *r);
 sq_status sq_cea_write_plots(sq_ctx *ctx, const char *dir, const sq_cea_result *r, int svg);
 

@@ -35,6 +35,22 @@ sq_status sq_cea_collect(sq_ctx *ctx, size_t n2, const double *wr, const double 
 sq_status sq_cea_full_solve(sq_ctx *ctx, sq_cea_system *sys, double mu,
                             const sq_cea_options *opt, sq_cea_step *out);
 
+/* What one solve needs: the system (full) or the projections (reduced). */
+typedef struct {
+    sq_cea_system *sys;
+    const sq_cea_options *opt;
+    double *proj[4]; /* Kr, Cr, Fr, Gr (reduced) */
+    size_t N;        /* basis size (reduced) */
+} sq_cea_solver;
+
+/* One complex eigensolution at friction mu by the options' method. */
+sq_status sq_cea_solve_at(sq_ctx *ctx, sq_cea_solver *s, double mu, sq_cea_step *out);
+
+/* The zoom of every onset (r->merges): a fine sweep of opt->merge_points around each
+ * track's critical mu following the unstable mode and its partner. */
+sq_status sq_cea_merges(sq_ctx *ctx, sq_cea_solver *s, sq_cea_result *r);
+void sq_cea_merge_free(sq_cea_merge *m);
+
 /* Fill the derived fields of a mode from sigma, omega. */
 void sq_cea_mode_fill(sq_cea_mode *m, double sigma, double omega, double stability_tol);
 

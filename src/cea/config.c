@@ -47,6 +47,9 @@ void sq_cea_config_options(sq_config *cfg, sq_cea_options *opt, double default_m
     sq_config_real(cfg, sec, "mu_rtol", &opt->mu_rtol,
                    (sq_real_spec){0, 1e-6, 1e-14, 0.1, 0, 0, ""});
     sq_config_bool(cfg, sec, "refine", &opt->refine, 0, 1);
+    long merge = 0;
+    sq_config_int(cfg, sec, "merge_points", &merge, 0, 41, 0, 10000);
+    opt->merge_points = (size_t)merge;
 }
 
 /* A file key's path: relative names are relative to the config file's directory. */

@@ -30,6 +30,41 @@ static size_t total_modes(const sq_cea_result *r)
     return rows;
 }
 
+/* cea_merge.csv: the zoom of every onset, one row per point. */
+static sq_status write_merges(sq_ctx *ctx, const char *dir, const sq_cea_result *r)
+{
+    static const char *const header[] = {
+        "onset", "track", "critical_mu", "mu", "frequency_0_hz", "real_0_per_s",
+        "frequency_1_hz", "real_1_per_s", "unstable_0", "unstable_1", "basis_mode_0",
+        "basis_mode_1"};
+    enum { NC = 12 };
+    size_t rows = 0;
+    for (size_t m = 0; m < r->nmerges; m++)
+        rows += r->merges[m].count;
+    double *d = sq_calloc(ctx, (rows ? rows : 1) * NC, sizeof *d);
+    if (!d)
+        return SQ_ERR_NOMEM;
+    size_t row = 0;
+    for (size_t m = 0; m < r->nmerges; m++) {
+        const sq_cea_merge *g = &r->merges[m];
+        for (size_t q = 0; q < g->count; q++, row++) {
+            double v[NC] = {(double)m + 1, (double)g->track, g->critical_mu, g->mu[q],
+                            g->hz[0][q], g->sigma[0][q], g->hz[1][q], g->sigma[1][q],
+                            g->unstable[0][q], g->unstable[1][q],
+                            g->basis_mode[0] >= 0 ? (double)g->basis_mode[0] + 1 : NAN,
+                            g->basis_mode[1] >= 0 ? (double)g->basis_mode[1] + 1 : NAN};
+            memcpy(d + row * NC, v, sizeof v);
+        }
+    }
+    sq_status st = write_table(ctx, dir, "cea_merge.csv", header, NC, rows, d,
+                               "each onset of instability zoomed: the mode that turns unstable "
+                               "(0: larger real part where either is unstable, else lower "
+                               "frequency) and its partner; basis_mode_k: 1-based dominant "
+                               "real mode of each at the lowest mu");
+    free(d);
+    return st;
+}
+
 sq_status sq_cea_write_tables(sq_ctx *ctx, const char *dir, const sq_cea_result *r)
 {
     static const char *const mode_header[] = {
@@ -95,6 +130,8 @@ sq_status sq_cea_write_tables(sq_ctx *ctx, const char *dir, const sq_cea_result 
     st = write_table(ctx, dir, "cea_critical.csv", crit_header, 4, nc, d,
                      "smallest friction coefficient at which each track becomes unstable");
     free(d);
+    if (st == SQ_OK)
+        st = write_merges(ctx, dir, r);
     if (st != SQ_OK || r->method != SQ_CEA_REDUCED)
         return st;
     static const char *const basis_header[] = {"mode", "frequency_hz", "residual"};
@@ -174,18 +211,80 @@ done:
     return st;
 }
 
+/* The first onset zoomed: the two members' frequency (which = 0) or real part (1) against
+ * mu, unstable points in red, the critical mu as a vertical line. */
+static sq_status plot_merge(sq_ctx *ctx, const char *path, const sq_cea_result *r, int which)
+{
+    const sq_cea_merge *g = &r->merges[0];
+    size_t n = g->count;
+    double *ux = sq_calloc(ctx, 2 * n, sizeof *ux), *uy = sq_calloc(ctx, 2 * n, sizeof *uy);
+    double *dy = sq_calloc(ctx, 2 * n, sizeof *dy);
+    if (!ux || !uy || !dy) {
+        free(ux);
+        free(uy);
+        free(dy);
+        return SQ_ERR_NOMEM;
+    }
+    /* Frequencies relative to the onset frequency: a doublet's split can be 1e-6 of it, below
+     * what the axis labels resolve. */
+    for (int i = 0; i < 2; i++)
+        for (size_t q = 0; q < n; q++)
+            dy[(size_t)i * n + q] = which ? g->sigma[i][q] : g->hz[i][q] - g->critical_hz;
+    const double *y[2] = {dy, dy + n};
+    double lo = INFINITY, hi = -INFINITY;
+    size_t nu = 0;
+    for (int i = 0; i < 2; i++)
+        for (size_t q = 0; q < n; q++) {
+            lo = fmin(lo, y[i][q]);
+            hi = fmax(hi, y[i][q]);
+            if (g->unstable[i][q]) {
+                ux[nu] = g->mu[q];
+                uy[nu++] = y[i][q];
+            }
+        }
+    char label[2][96], crit[64], title[200];
+    for (int i = 0; i < 2; i++) {
+        long b = g->basis_mode[i];
+        if (b >= 0 && (size_t)b < r->nbasis)
+            snprintf(label[i], sizeof label[i], "from real mode %ld (%.2f Hz)", b + 1,
+                     r->basis_hz[b]);
+        else
+            snprintf(label[i], sizeof label[i], "%s", i ? "partner" : "mode turning unstable");
+    }
+    snprintf(crit, sizeof crit, "critical mu = %.6g", g->critical_mu);
+    snprintf(title, sizeof title, "Mode coupling: two modes merge at mu = %.6g, %.1f Hz",
+             g->critical_mu, g->critical_hz);
+    double vx[2] = {g->critical_mu, g->critical_mu}, vy[2] = {lo, hi};
+    sq_plot_series series[4] = {
+        {g->mu, y[0], n, label[0], SQ_PLOT_LINE_POINTS, 9, 0},
+        {g->mu, y[1], n, label[1], SQ_PLOT_LINE_POINTS, 3, 0},
+        {vx, vy, 2, crit, SQ_PLOT_LINE, 15, 0},
+        {ux, uy, nu, "unstable (real part > 0)", SQ_PLOT_POINTS, 1, 0},
+    };
+    char ylabel[96];
+    snprintf(ylabel, sizeof ylabel, "frequency - %.4f Hz (Hz)", g->critical_hz);
+    sq_plot_axes axes = {title, "friction coefficient mu",
+                         which == 0 ? ylabel : "real part sigma (1/s)", 0, 0, 1000, 700};
+    sq_status st = sq_plot_xy(ctx, path, &axes, series, nu ? 4 : 3);
+    free(ux);
+    free(uy);
+    free(dy);
+    return st;
+}
+
 sq_status sq_cea_write_plots(sq_ctx *ctx, const char *dir, const sq_cea_result *r, int svg)
 {
-    const char *names[2] = {"cea_frequency", "cea_real"};
+    const char *names[4] = {"cea_frequency", "cea_real", "cea_merge", "cea_merge_real"};
+    int nplots = r->nmerges > 0 ? 4 : 2;
     sq_status st = SQ_OK;
-    for (int w = 0; w < 2 && st == SQ_OK; w++)
+    for (int w = 0; w < nplots && st == SQ_OK; w++)
         for (int f = 0; f < (svg ? 2 : 1) && st == SQ_OK; f++) {
             char name[64];
             snprintf(name, sizeof name, "%s.%s", names[w], f ? "svg" : "png");
             char *path = sq_path_join(dir, name);
             if (!path)
                 return sq_error(ctx, SQ_ERR_NOMEM, "cea: out of memory");
-            st = plot_one(ctx, path, r, w);
+            st = w < 2 ? plot_one(ctx, path, r, w) : plot_merge(ctx, path, r, w - 2);
             free(path);
         }
     return st;

@@ -21,6 +21,7 @@ void sq_cea_defaults(sq_cea_options *opt)
     opt->stability_tol = 1e-9;
     opt->mu_rtol = 1e-6;
     opt->refine = 1;
+    opt->merge_points = 41;
 }
 
 void sq_cea_result_free(sq_cea_result *r)
@@ -34,18 +35,13 @@ void sq_cea_result_free(sq_cea_result *r)
     free(r->basis);
     free(r->basis_hz);
     free(r->basis_residual);
+    for (size_t m = 0; m < r->nmerges; m++)
+        sq_cea_merge_free(&r->merges[m]);
+    free(r->merges);
     memset(r, 0, sizeof *r);
 }
 
-/* What one solve needs: the system (full) or the projections (reduced). */
-typedef struct {
-    sq_cea_system *sys;
-    const sq_cea_options *opt;
-    double *proj[4]; /* Kr, Cr, Fr, Gr */
-    size_t N;
-} solver;
-
-static sq_status solve_at(sq_ctx *ctx, solver *s, double mu, sq_cea_step *out)
+sq_status sq_cea_solve_at(sq_ctx *ctx, sq_cea_solver *s, double mu, sq_cea_step *out)
 {
     if (s->opt->method == SQ_CEA_FULL)
         return sq_cea_full_solve(ctx, s->sys, mu, s->opt, out);
@@ -93,7 +89,7 @@ static long unstable_match(const sq_cea_step *s, const double complex *ref, doub
  * in (lo, hi]: a midpoint is unstable when one of its unstable modes matches the current
  * reference shape.  Near a coalescence both merging modes match, which is what makes the
  * test robust. */
-static sq_status bisect(sq_ctx *ctx, solver *s, double lo, double hi,
+static sq_status bisect(sq_ctx *ctx, sq_cea_solver *s, double lo, double hi,
                         const double complex *ref0, size_t dim, double hz, double *mu_c,
                         double *hz_c)
 {
@@ -105,7 +101,7 @@ static sq_status bisect(sq_ctx *ctx, solver *s, double lo, double hi,
     for (int it = 0; it < 200 && hi - lo > s->opt->mu_rtol * fabs(hi); it++) {
         double mid = 0.5 * (lo + hi);
         sq_cea_step step;
-        st = solve_at(ctx, s, mid, &step);
+        st = sq_cea_solve_at(ctx, s, mid, &step);
         if (st != SQ_OK)
             break;
         long j = unstable_match(&step, ref, s->opt->mac_min);
@@ -146,7 +142,7 @@ static sq_status grow_tracks(sq_ctx *ctx, sq_cea_result *r, size_t count, size_t
 }
 
 /* Onsets of instability at step k: bisect each track that is unstable for the first time. */
-static sq_status onsets(sq_ctx *ctx, solver *s, sq_cea_result *r, size_t k)
+static sq_status onsets(sq_ctx *ctx, sq_cea_solver *s, sq_cea_result *r, size_t k)
 {
     const sq_cea_step *step = &r->steps[k];
     for (size_t j = 0; j < step->count; j++) {
@@ -185,7 +181,7 @@ sq_status sq_cea_run(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *opt,
         return st;
     r->n = sys->n;
     r->method = opt->method;
-    solver s = {sys, opt, {NULL, NULL, NULL, NULL}, 0};
+    sq_cea_solver s = {sys, opt, {NULL, NULL, NULL, NULL}, 0};
     double t0 = sq_cea_now();
     if (opt->method == SQ_CEA_REDUCED) {
         st = sq_progress(ctx, 0, "cea: real modes");
@@ -211,7 +207,7 @@ sq_status sq_cea_run(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *opt,
                                       : opt->mu_start;
         if (k + 1 == opt->mu_count)
             mu = opt->mu_stop; /* exact end point */
-        st = solve_at(ctx, &s, mu, &r->steps[k]);
+        st = sq_cea_solve_at(ctx, &s, mu, &r->steps[k]);
         if (st != SQ_OK)
             break;
         r->nsteps = k + 1;
@@ -242,6 +238,8 @@ sq_status sq_cea_run(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *opt,
             r->critical_hz = r->tracks[t].critical_hz;
             r->critical_track = t;
         }
+    if (st == SQ_OK && opt->merge_points > 0)
+        st = sq_cea_merges(ctx, &s, r);
     r->time_sweep_s = sq_cea_now() - t1;
     for (int m = 0; m < 4; m++)
         free(s.proj[m]);
