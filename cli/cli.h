@@ -74,6 +74,9 @@ int sq_cli_usage_error(sq_cli *cli, const char *fmt, ...) __attribute__((format(
 char *sq_cli_out_path(sq_cli *cli, const char *name);
 /* Print the JSON document on stdout (and free it).  Returns 0. */
 int sq_cli_print_json(sq_cli *cli, cJSON *doc);
+/* The result document of a command: written as DIR/name with --out (when name is not
+ * NULL), printed on stdout with --json, then freed.  Returns an exit code. */
+int sq_cli_emit_json(sq_cli *cli, cJSON *doc, const char *name);
 /* Add a number that may be NaN/inf to a JSON object: non-finite becomes null. */
 cJSON *sq_cli_json_number(cJSON *object, const char *key, double value);
 

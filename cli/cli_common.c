@@ -119,6 +119,25 @@ int sq_cli_print_json(sq_cli *cli, cJSON *doc)
     return 0;
 }
 
+int sq_cli_emit_json(sq_cli *cli, cJSON *doc, const char *name)
+{
+    if (!doc)
+        return sq_cli_fail(cli, sq_error(cli->ctx, SQ_ERR_NOMEM, "out of memory building JSON"));
+    if (cli->out_dir && name) {
+        char *path = sq_cli_out_path(cli, name);
+        sq_status s = path ? sq_json_write(cli->ctx, path, doc) : SQ_ERR_IO;
+        free(path);
+        if (s != SQ_OK) {
+            cJSON_Delete(doc);
+            return sq_cli_fail(cli, s);
+        }
+    }
+    if (cli->json)
+        return sq_cli_print_json(cli, doc);
+    cJSON_Delete(doc);
+    return 0;
+}
+
 cJSON *sq_cli_json_number(cJSON *object, const char *key, double value)
 {
     if (!isfinite(value))

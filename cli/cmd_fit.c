@@ -39,7 +39,7 @@ static int write_pairs_csv(sq_cli *cli, const sq_fit_result *r)
 static int report(sq_cli *cli, const sq_fit_result *r)
 {
     int thickness = r->parameter == SQ_FIT_THICKNESS;
-    if (cli->json) {
+    if (cli->json || cli->out_dir) {
         cJSON *doc = cJSON_CreateObject();
         cJSON_AddStringToObject(doc, "parameter", thickness ? "thickness" : "youngs_modulus");
         sq_cli_json_number(doc, thickness ? "thickness_m" : "youngs_modulus_pa", r->fitted_value);
@@ -59,7 +59,9 @@ static int report(sq_cli *cli, const sq_fit_result *r)
             sq_cli_json_number(o, "deviation_percent", p->deviation_percent);
             cJSON_AddItemToArray(pairs, o);
         }
-        return sq_cli_print_json(cli, doc);
+        int code = sq_cli_emit_json(cli, doc, "fit.json");
+        if (code || cli->json)
+            return code;
     }
     if (!sq_cli_human(cli))
         return 0;

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "squeal/sq_io.h"
 #include "squeal/sq_plot.h"
 
 /* The fd and fe methods live in cli/modes_fd.c and cli/modes_fe.c. */
@@ -46,6 +47,45 @@ static int plot_shapes(sq_cli *cli, const sq_disc *disc, const sq_plate_modes *m
     free(field);
     free(path);
     return sq_cli_fail(cli, s);
+}
+
+/* Radial shapes W(r) of every mode (unit maximum) on 101 radii: radial_shapes.csv. */
+static int write_radial_shapes(sq_cli *cli, const sq_disc *disc, const sq_plate_modes *modes)
+{
+    enum { NR = 101 };
+    size_t ncols = modes->count + 1;
+    char *path = sq_cli_out_path(cli, "radial_shapes.csv");
+    double *data = calloc(NR * ncols, sizeof *data);
+    char **names = calloc(ncols, sizeof *names);
+    int code = !path ? sq_cli_fail(cli, SQ_ERR_IO) : (!data || !names) ? sq_cli_fail(cli, SQ_ERR_NOMEM) : 0;
+    for (size_t j = 0; !code && j < ncols; j++) {
+        char name[64];
+        if (j == 0)
+            snprintf(name, sizeof name, "radius_m");
+        else
+            snprintf(name, sizeof name, "mode_%zu_n%d_s%d", j, modes->modes[j - 1].nodal_diameters,
+                     modes->modes[j - 1].nodal_circles);
+        names[j] = sq_strdup(name);
+        if (!names[j])
+            code = sq_cli_fail(cli, SQ_ERR_NOMEM);
+    }
+    for (int i = 0; !code && i < NR; i++) {
+        double r = disc->inner_radius + (disc->outer_radius - disc->inner_radius) * i / (NR - 1);
+        data[i * ncols] = r;
+        for (size_t j = 1; j < ncols; j++)
+            data[i * ncols + j] = sq_plate_mode_shape(&modes->modes[j - 1], disc, r);
+    }
+    if (!code) {
+        sq_table t = {NR, ncols, (const char *const *)names, data};
+        code = sq_cli_fail(cli, sq_csv_write(cli->ctx, path, &t,
+                                             "radial mode shapes W(r), unit maximum; w = W(r) cos(n theta)"));
+    }
+    for (size_t j = 0; names && j < ncols; j++)
+        free(names[j]);
+    free(names);
+    free(data);
+    free(path);
+    return code;
 }
 
 /* --count and --fmax into plate options. */
@@ -89,6 +129,8 @@ static int run_analytic(sq_cli *cli)
              disc.material.poisson_ratio, disc.material.density);
     code = sq_cli_report_plate_modes(cli, "analytic", title, &modes);
     if (!code && cli->out_dir)
+        code = write_radial_shapes(cli, &disc, &modes);
+    if (!code && cli->out_dir)
         code = plot_shapes(cli, &disc, &modes);
     sq_plate_modes_free(&modes);
     return code;
@@ -126,7 +168,8 @@ const sq_cli_command sq_cmd_modes = {
     "natural frequencies and mode shapes of the rotor",
     "CONFIG [--method analytic|fd|fe] [--count N] [--fmax HZ] [--json] [--out DIR]",
     "Reads [disc] and [material] (and [grid] for fd, [mesh] for fe).  --out writes\n"
-    "modes.csv (frequency_hz, nodal_diameters, nodal_circles, lambda2) and mode_shapes.png.",
+    "modes.csv (frequency_hz, nodal_diameters, nodal_circles, lambda2), modes.json and, for\n"
+    "the analytic method, radial_shapes.csv (radius_m, W of each mode) and mode_shapes.png.",
     options,
     1,
     1,

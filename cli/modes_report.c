@@ -52,7 +52,7 @@ int sq_cli_report_plate_modes(sq_cli *cli, const char *method, const char *title
         if (code)
             return code;
     }
-    if (cli->json) {
+    if (cli->json || cli->out_dir) {
         cJSON *doc = cJSON_CreateObject();
         cJSON_AddStringToObject(doc, "method", method);
         cJSON *list = cJSON_AddArrayToObject(doc, "modes");
@@ -61,7 +61,9 @@ int sq_cli_report_plate_modes(sq_cli *cli, const char *method, const char *title
         cJSON *rigid = cJSON_AddArrayToObject(doc, "rigid_body_modes");
         for (size_t i = 0; i < modes->rigid_count; i++)
             cJSON_AddItemToArray(rigid, mode_json(&modes->rigid[i]));
-        return sq_cli_print_json(cli, doc);
+        int code = sq_cli_emit_json(cli, doc, "modes.json");
+        if (code || cli->json)
+            return code;
     }
     if (!sq_cli_human(cli))
         return 0;

@@ -37,6 +37,10 @@ typedef struct {
  * `comment` (may be NULL) goes first as "# ..." lines. */
 sq_status sq_csv_write(sq_ctx *ctx, const char *path, const sq_table *table, const char *comment);
 
+/* Write a JSON document (cJSON) to a file, atomically, formatted for people. */
+struct cJSON;
+sq_status sq_json_write(sq_ctx *ctx, const char *path, const struct cJSON *doc);
+
 /* Read a CSV of numbers with a header line.  Lines starting with '#' are skipped.
  * Returns SQ_ERR_INPUT with "file:line: ..." for a malformed row.  *header gets
  * ncols strdup'ed names (free with sq_csv_free). */

@@ -33,6 +33,18 @@ expect_out "951.32" "table for people"
 [ -s "$SQ_TEST_TMP/out/mode_shapes.png" ] || fail "mode_shapes.png written"
 head -c 8 "$SQ_TEST_TMP/out/mode_shapes.png" | od -An -c | grep -q P || fail "PNG signature"
 grep -q '^mode,frequency_hz,nodal_diameters,nodal_circles,lambda2,multiplicity$' "$SQ_TEST_TMP/out/modes.csv" || fail "CSV header with units"
+[ -s "$SQ_TEST_TMP/out/modes.json" ] || fail "modes.json written with --out"
+# radial shapes: unit maximum, zero at the clamped inner edge (W = 0 there), one column per mode
+python3 - "$SQ_TEST_TMP/out/radial_shapes.csv" <<'PY' || fail "radial_shapes.csv: unit maximum, W(b) = 0"
+import csv, sys
+rows = [r for r in csv.reader(open(sys.argv[1])) if not r[0].startswith('#')]
+head, data = rows[0], [[float(x) for x in r] for r in rows[1:]]
+assert head[0] == 'radius_m' and len(head) == 11, head
+for j in range(1, 11):
+    col = [r[j] for r in data]
+    assert abs(max(col, key=abs) - 1) < 1e-12, (j, max(col, key=abs))
+    assert abs(col[0]) < 1e-12, (j, col[0])
+PY
 
 run fit "$ROTOR" --measured "$EX/thesis-measured.csv" --json
 expect_rc 0 "fit"
