@@ -248,10 +248,11 @@ static void test_two_stuck(sq_ctx *ctx, sq_dyn_method method, double rtol)
             SQ_CHECK_REL(e[2].t, t3, rtol, "A breaks away when its stick force reaches mu_sA N_A");
             SQ_CHECK_REL(e[2].x_slider, V * t3, rtol, "A at V t3");
         }
-        /* while both stick (t < t1) the pair moves with the belt */
+        /* while both stick (t < t1) the pair moves with the belt: the constrained
+         * accelerations are zero, so either integrator gives x = V t to rounding */
         size_t i = (size_t)(0.5 * t1 / mo->time_step);
-        SQ_CHECK_REL(r->x[2 * i], V * r->t[i], rtol, "A moves with the belt while both stick");
-        SQ_CHECK_REL(r->x[2 * i + 1], V * r->t[i], rtol, "B moves with A while both stick");
+        SQ_CHECK_REL(r->x[2 * i], V * r->t[i], 1e-9, "A moves with the belt while both stick");
+        SQ_CHECK_REL(r->x[2 * i + 1], V * r->t[i], 1e-9, "B moves with A while both stick");
     }
     sq_dyn_result_free(r);
     sq_dyn_model_free(mo);
@@ -269,7 +270,7 @@ static const char *bouncing =
     "[spring ky]\ndofs = y\nstiffness = 4\n"
     "[friction pad]\nslider = x\nspeed = 0.5\nnormal_preload = 2\nnormal_elements = -ky\n"
     "law = coulomb\nmu_k = 0.3\n"
-    "[simulate]\nduration = 8\ntime_step = 0.001\ninitial = y=1\n";
+    "[simulate]\nduration = 8\ntime_step = 0.001\ninitial = y=1\nrtol = 1e-10\natol = 1e-12\n";
 
 static void test_separation(sq_ctx *ctx, sq_dyn_method method, double rtol)
 {
@@ -309,7 +310,9 @@ static void test_separation(sq_ctx *ctx, sq_dyn_method method, double rtol)
     double worst_n = 0, worst_free = 0;
     for (size_t i = 0; i < r->nt; i++)
         worst_n = fmax(worst_n, fabs(r->normal[i] - (N0 - ky * A * cos(wy * r->t[i]))));
-    SQ_CHECK_ABS(worst_n, 0, 20 * rtol, "N = N0 - ky A cos(wy t)");
+    /* y is a smooth harmonic: RK4 at h = 1e-3 and CVODE at rtol 1e-10 are accurate far
+     * beyond the event times */
+    SQ_CHECK_ABS(worst_n, 0, 1e-6, "N = N0 - ky A cos(wy t)");
     /* inside the second free flight (around t = Ty) x is a free harmonic oscillation */
     size_t i0 = (size_t)ceil((Ty - half) / mo->time_step) + 2;
     size_t i1 = (size_t)floor((Ty + half) / mo->time_step) - 2;
@@ -321,7 +324,7 @@ static void test_separation(sq_ctx *ctx, sq_dyn_method method, double rtol)
         double tau = r->t[i] - ts;
         worst_free = fmax(worst_free, fabs(r->x[2 * i] - (x0 * cos(wx * tau) + v0 / wx * sin(wx * tau))));
     }
-    SQ_CHECK_ABS(worst_free / scale, 0, rtol, "no friction in flight: x free harmonic");
+    SQ_CHECK_ABS(worst_free / scale, 0, 1e-6, "no friction in flight: x free harmonic");
     sq_dyn_result_free(r);
     sq_dyn_model_free(mo);
 }
