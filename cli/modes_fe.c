@@ -136,6 +136,7 @@ int sq_modes_run_fe(sq_cli *cli)
         opt.fmax_hz = fmax;
     else if (sq_cli_opt(cli, "fmax"))
         return sq_cli_usage_error(cli, "--count and --fmax: give one of them");
+    sq_fem_use_huge_pages(); /* before the first CHOLMOD call of this process */
     sq_fem_mesh mesh;
     sq_status s = sq_fem_mesh_build(cli->ctx, &model, &mesh);
     if (s != SQ_OK)

@@ -158,6 +158,12 @@ sq_status sq_fem_write_vtu(sq_ctx *ctx, const char *path, const sq_fem_mesh *mes
 sq_status sq_fem_write_inp(sq_ctx *ctx, const char *path, const sq_fem_mesh *mesh,
                            const sq_material *mat, size_t nmodes);
 
+/* Process-wide: CHOLMOD's (SuiteSparse's) allocations of 4 MB and more are advised onto
+ * transparent huge pages (Linux; elsewhere nothing changes).  Fewer page faults and TLB
+ * misses in large factorisations; blocks are still malloc's.  Call once at program start,
+ * before any CHOLMOD call (squeal's CLI does); never while CHOLMOD runs on another thread. */
+void sq_fem_use_huge_pages(void);
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,7 +1,9 @@
 /* assemble.c: global stiffness and mass over the free DOFs in CHOLMOD's compressed-column
- * upper triangle, the pattern built from the node graph first so that element matrices are
- * scattered in place (no triplet copy: half the memory of a triplet assembly).  Fixed DOFs
- * are simply not numbered, which eliminates the homogeneous constraints exactly. */
+ * upper triangle, the patterns built from the node graph first so that element matrices are
+ * scattered in place (no triplet copy: half the memory of a triplet assembly).  M couples
+ * only equal directions (M_(ai)(bj) = delta_ij m_ab), so its pattern keeps a third of K's
+ * entries.  Fixed nodes are simply not numbered, which eliminates the homogeneous
+ * constraints exactly. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -27,20 +29,154 @@ static int cmp_int(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-/* Position of row i in column j (rows sorted), or -1. */
-static long find_row(const int *Ap, const int *Ai, int j, int i)
+/* Index of node A in B's sorted neighbour list adj[lo..hi). */
+static int find_node(const int *adj, int lo, int hi, int A)
 {
-    long lo = Ap[j], hi = Ap[j + 1] - 1;
+    hi--;
     while (lo <= hi) {
-        long mid = (lo + hi) / 2;
-        if (Ai[mid] < i)
+        int mid = (lo + hi) / 2;
+        if (adj[mid] < A)
             lo = mid + 1;
-        else if (Ai[mid] > i)
+        else if (adj[mid] > A)
             hi = mid - 1;
         else
             return mid;
     }
     return -1;
+}
+
+/* Node B's free neighbours A <= B (the upper triangle), sorted: adj[adj_p[B]..adj_p[B+1]),
+ * B itself last.  n2e_p/n2e: the elements of each node. */
+static sq_status node_graph(sq_ctx *ctx, const sq_fem_mesh *mesh, const int *n2e_p,
+                            const int *n2e, int *mark, int *adj_p, int **adj_out)
+{
+    size_t nn = mesh->nnodes;
+    int npe = mesh->nodes_per_elem;
+    int *adj = NULL;
+    for (size_t n = 0; n < nn; n++)
+        mark[n] = -1;
+    for (int pass = 0; pass < 2; pass++) {
+        for (size_t B = 0; B < nn; B++) {
+            int cnt = 0;
+            for (int k = n2e_p[B]; k < n2e_p[B + 1] && !mesh->fixed[B]; k++) {
+                const int *en = mesh->conn + (size_t)n2e[k] * (size_t)npe;
+                for (int a = 0; a < npe; a++) {
+                    int A = en[a];
+                    if (A <= (int)B && mark[A] != (int)B && !mesh->fixed[A]) {
+                        mark[A] = (int)B;
+                        if (pass)
+                            adj[adj_p[B] + cnt] = A;
+                        cnt++;
+                    }
+                }
+            }
+            if (!pass)
+                adj_p[B + 1] = cnt;
+            else
+                qsort(adj + adj_p[B], (size_t)cnt, sizeof(int), cmp_int);
+        }
+        if (!pass) {
+            for (size_t n = 0; n < nn; n++)
+                adj_p[n + 1] += adj_p[n];
+            adj = sq_calloc(ctx, (size_t)adj_p[nn] + 1, sizeof(int));
+            if (!adj)
+                return SQ_ERR_NOMEM;
+            for (size_t n = 0; n < nn; n++)
+                mark[n] = -1;
+        }
+    }
+    *adj_out = adj;
+    return SQ_OK;
+}
+
+/* Column patterns from the node graph: K's column (B, c) holds rows (A, 0..2) of every
+ * neighbour A < B, then (B, 0..c); M's holds (A, c) and (B, c). */
+static sq_status patterns(sq_ctx *ctx, const sq_fem_mesh *mesh, const int *adj_p,
+                          const int *adj, cholmod_common *cc, sq_fem_system *out)
+{
+    size_t nn = mesh->nnodes, ndof = out->ndof, nnzk = 0, nnzm = 0;
+    for (size_t B = 0; B < nn; B++) {
+        size_t deg = (size_t)(adj_p[B + 1] - adj_p[B]);
+        if (deg) {
+            nnzk += 9 * (deg - 1) + 6;
+            nnzm += 3 * deg;
+        }
+    }
+    if (nnzk > (size_t)2147483000)
+        return sq_error(ctx, SQ_ERR_INPUT,
+                        "fem: %zu matrix entries exceed CHOLMOD's int indices", nnzk);
+    out->K = cholmod_allocate_sparse(ndof, ndof, nnzk, 1, 1, 1, CHOLMOD_REAL, cc);
+    out->M = cholmod_allocate_sparse(ndof, ndof, nnzm, 1, 1, 1, CHOLMOD_REAL, cc);
+    if (!out->K || !out->M)
+        return sq_error(ctx, SQ_ERR_NOMEM, "fem: no memory for %zu-DOF stiffness and mass",
+                        ndof);
+    int *Kp = out->K->p, *Ki = out->K->i, *Mp = out->M->p, *Mi = out->M->i;
+    size_t pk = 0, pm = 0;
+    Kp[0] = Mp[0] = 0;
+    for (size_t B = 0; B < nn; B++)
+        for (int cb = 0; cb < 3 && adj_p[B + 1] > adj_p[B]; cb++) {
+            int j = out->dof[3 * B + (size_t)cb];
+            for (int k = adj_p[B]; k < adj_p[B + 1]; k++) {
+                const int *d = out->dof + 3 * (size_t)adj[k];
+                for (int ca = 0; ca < ((size_t)adj[k] < B ? 3 : cb + 1); ca++)
+                    Ki[pk++] = d[ca];
+                Mi[pm++] = d[cb];
+            }
+            Kp[j + 1] = (int)pk;
+            Mp[j + 1] = (int)pm;
+        }
+    memset(out->K->x, 0, pk * sizeof(double));
+    memset(out->M->x, 0, pm * sizeof(double));
+    return SQ_OK;
+}
+
+/* Greedy colouring of the elements so that no two of one colour share a node: each colour
+ * is then scattered by several threads without atomic updates.  order lists the elements
+ * colour by colour, colour c being order[start[c]..start[c+1]).  *ncolors = 0 when 64
+ * colours do not suffice (then one thread scatters everything in mesh order). */
+enum { MAX_COLORS = 64 };
+static sq_status color_elements(sq_ctx *ctx, const sq_fem_mesh *mesh, const int *n2e_p,
+                                const int *n2e, int *order, int *start, int *ncolors)
+{
+    size_t ne = mesh->nelems;
+    int npe = mesh->nodes_per_elem, nc = 0, overflow = 0;
+    unsigned char *color = sq_calloc(ctx, ne + 1, 1);
+    if (!color)
+        return SQ_ERR_NOMEM;
+    memset(color, 0xff, ne);
+    for (size_t e = 0; e < ne && !overflow; e++) {
+        unsigned long long used = 0;
+        const int *en = mesh->conn + e * (size_t)npe;
+        for (int a = 0; a < npe; a++)
+            for (int k = n2e_p[en[a]]; k < n2e_p[en[a] + 1]; k++)
+                if (color[n2e[k]] != 0xff)
+                    used |= 1ull << color[n2e[k]];
+        int c = 0;
+        while (c < MAX_COLORS && (used >> c & 1))
+            c++;
+        if (c == MAX_COLORS)
+            overflow = 1;
+        else
+            color[e] = (unsigned char)c;
+        if (c + 1 > nc)
+            nc = c + 1;
+    }
+    if (overflow) {
+        nc = 1;
+        memset(color, 0, ne);
+    }
+    memset(start, 0, (MAX_COLORS + 1) * sizeof(int));
+    for (size_t e = 0; e < ne; e++)
+        start[color[e] + 1]++;
+    for (int c = 0; c < nc; c++)
+        start[c + 1] += start[c];
+    int fill[MAX_COLORS];
+    memcpy(fill, start, sizeof fill);
+    for (size_t e = 0; e < ne; e++)
+        order[fill[color[e]]++] = (int)e;
+    *ncolors = overflow ? 0 : nc;
+    free(color);
+    return SQ_OK;
 }
 
 sq_status sq_fem_assemble(sq_ctx *ctx, const sq_fem_mesh *mesh, const sq_material *mat,
@@ -53,10 +189,11 @@ sq_status sq_fem_assemble(sq_ctx *ctx, const sq_fem_mesh *mesh, const sq_materia
     int *n2e_p = sq_calloc(ctx, nn + 1, sizeof(int));
     int *n2e = sq_calloc(ctx, ne * (size_t)npe + 1, sizeof(int));
     int *adj_p = sq_calloc(ctx, nn + 1, sizeof(int));
-    int *mark = sq_calloc(ctx, nn, sizeof(int));
-    int *adj = NULL;
+    int *mark = sq_calloc(ctx, nn + 1, sizeof(int));
+    int *order = sq_calloc(ctx, ne + 1, sizeof(int));
+    int *adj = NULL, cstart[MAX_COLORS + 1], ncolors = 0;
     out->dof = sq_calloc(ctx, 3 * nn, sizeof(int));
-    if (!n2e_p || !n2e || !adj_p || !mark || !out->dof) {
+    if (!n2e_p || !n2e || !adj_p || !mark || !order || !out->dof) {
         st = SQ_ERR_NOMEM;
         goto done;
     }
@@ -75,122 +212,44 @@ sq_status sq_fem_assemble(sq_ctx *ctx, const sq_fem_mesh *mesh, const sq_materia
             n2e_p[mesh->conn[e * (size_t)npe + (size_t)a] + 1]++;
     for (size_t n = 0; n < nn; n++)
         n2e_p[n + 1] += n2e_p[n];
-    {
-        int *fill = mark; /* reused as a cursor, reset below */
-        for (size_t n = 0; n < nn; n++)
-            fill[n] = n2e_p[n];
-        for (size_t e = 0; e < ne; e++)
-            for (int a = 0; a < npe; a++)
-                n2e[fill[mesh->conn[e * (size_t)npe + (size_t)a]]++] = (int)e;
-        for (size_t n = 0; n < nn; n++)
-            mark[n] = -1;
-    }
-    /* Node B's neighbours A <= B (the upper triangle), counted then listed. */
-    for (int pass = 0; pass < 2; pass++) {
-        for (size_t B = 0; B < nn; B++) {
-            int cnt = 0;
-            for (int k = n2e_p[B]; k < n2e_p[B + 1]; k++) {
-                const int *en = mesh->conn + (size_t)n2e[k] * (size_t)npe;
-                for (int a = 0; a < npe; a++) {
-                    int A = en[a];
-                    if (A <= (int)B && mark[A] != (int)B) {
-                        mark[A] = (int)B;
-                        if (pass)
-                            adj[adj_p[B] + cnt] = A;
-                        cnt++;
-                    }
-                }
-            }
-            if (!pass)
-                adj_p[B + 1] = cnt;
-            else
-                qsort(adj + adj_p[B], (size_t)cnt, sizeof(int), cmp_int);
-        }
-        if (!pass) {
-            for (size_t n = 0; n < nn; n++)
-                adj_p[n + 1] += adj_p[n];
-            adj = sq_calloc(ctx, (size_t)adj_p[nn] + 1, sizeof(int));
-            if (!adj) {
-                st = SQ_ERR_NOMEM;
-                goto done;
-            }
-            for (size_t n = 0; n < nn; n++)
-                mark[n] = -1;
-        }
-    }
-    /* Column pattern: column (B, cb) holds rows (A, ca) with A < B, or A = B and ca <= cb. */
-    size_t nnz = 0;
-    for (size_t B = 0; B < nn; B++)
-        for (int cb = 0; cb < 3; cb++) {
-            if (out->dof[3 * B + (size_t)cb] < 0)
-                continue;
-            for (int k = adj_p[B]; k < adj_p[B + 1]; k++)
-                for (int ca = 0; ca < 3; ca++)
-                    if (out->dof[3 * (size_t)adj[k] + (size_t)ca] >= 0 &&
-                        ((size_t)adj[k] < B || ca <= cb))
-                        nnz++;
-        }
-    if (nnz > (size_t)2147483000) {
-        st = sq_error(ctx, SQ_ERR_INPUT, "fem: %zu matrix entries exceed CHOLMOD's int indices",
-                      nnz);
+    for (size_t n = 0; n < nn; n++)
+        mark[n] = n2e_p[n]; /* a fill cursor */
+    for (size_t e = 0; e < ne; e++)
+        for (int a = 0; a < npe; a++)
+            n2e[mark[mesh->conn[e * (size_t)npe + (size_t)a]]++] = (int)e;
+    st = node_graph(ctx, mesh, n2e_p, n2e, mark, adj_p, &adj);
+    if (st == SQ_OK)
+        st = color_elements(ctx, mesh, n2e_p, n2e, order, cstart, &ncolors);
+    if (st == SQ_OK)
+        st = patterns(ctx, mesh, adj_p, adj, cc, out);
+    if (st != SQ_OK)
         goto done;
-    }
-    out->K = cholmod_allocate_sparse(ndof, ndof, nnz, 1, 1, 1, CHOLMOD_REAL, cc);
-    if (!out->K) {
-        st = sq_error(ctx, SQ_ERR_NOMEM, "fem: no memory for a %zu-DOF stiffness matrix", ndof);
-        goto done;
-    }
     {
-        int *Ap = out->K->p, *Ai = out->K->i;
-        size_t pos = 0;
-        Ap[0] = 0;
-        for (size_t B = 0; B < nn; B++)
-            for (int cb = 0; cb < 3; cb++) {
-                int j = out->dof[3 * B + (size_t)cb];
-                if (j < 0)
-                    continue;
-                for (int k = adj_p[B]; k < adj_p[B + 1]; k++)
-                    for (int ca = 0; ca < 3; ca++) {
-                        int i = out->dof[3 * (size_t)adj[k] + (size_t)ca];
-                        if (i >= 0 && ((size_t)adj[k] < B || ca <= cb))
-                            Ai[pos++] = i;
-                    }
-                Ap[j + 1] = (int)pos;
-            }
-        memset(out->K->x, 0, nnz * sizeof(double));
-    }
-    out->M = cholmod_copy_sparse(out->K, cc);
-    if (!out->M) {
-        st = sq_error(ctx, SQ_ERR_NOMEM, "fem: no memory for a %zu-DOF mass matrix", ndof);
-        goto done;
-    }
-    {
-        const int *Ap = out->K->p, *Ai = out->K->i;
+        const int *Kp = out->K->p, *Mp = out->M->p;
         double *Kx = out->K->x, *Mx = out->M->x;
         int bad = 0;
         long bad_elem = -1;
         size_t nd = 3 * (size_t)npe;
+        sq_fem_rule rule;
+        sq_fem_rule_init(npe, &rule);
         int nthreads = sq_ctx_threads(ctx) > 0 ? sq_ctx_threads(ctx) : omp_get_max_threads();
+        /* No colouring: one thread, one "colour" of all elements.  Small meshes: one
+         * thread too (a barrier per colour would cost more than the work). */
+        if (ncolors == 0 || ne < 2048)
+            nthreads = 1;
+        int nloops = ncolors ? ncolors : 1;
 #pragma omp parallel num_threads(nthreads)
         {
-            double *Ke = malloc(nd * nd * sizeof(double)), *Me = malloc(nd * nd * sizeof(double));
-            double xe[60];
-            int dofs[60];
-            if (!Ke || !Me) {
-#pragma omp atomic write
-                bad = 2;
-            }
-#pragma omp for schedule(dynamic, 32)
-            for (long e = 0; e < (long)ne; e++) {
-                if (!Ke || !Me || bad)
-                    continue;
+            double Ke[60 * 60], Mn[20 * 20], xe[60], det;
+            for (int c = 0; c < nloops; c++) {
+#pragma omp for schedule(dynamic, 16)
+            for (long q = cstart[c]; q < cstart[c + 1]; q++) {
+                long e = order[q];
                 const int *en = mesh->conn + (size_t)e * (size_t)npe;
                 for (int a = 0; a < npe; a++)
-                    for (int c = 0; c < 3; c++) {
+                    for (int c = 0; c < 3; c++)
                         xe[3 * a + c] = mesh->xyz[3 * (size_t)en[a] + (size_t)c];
-                        dofs[3 * a + c] = out->dof[3 * (size_t)en[a] + (size_t)c];
-                    }
-                if (sq_fem_element(NULL, npe, xe, mat, Ke, Me) != SQ_OK) {
+                if (sq_fem_element_rule(&rule, xe, mat, Ke, Mn, &det) != 0) {
 #pragma omp critical(sq_fem_bad)
                     {
                         bad = 1;
@@ -198,28 +257,32 @@ sq_status sq_fem_assemble(sq_ctx *ctx, const sq_fem_mesh *mesh, const sq_materia
                     }
                     continue;
                 }
-                for (size_t q = 0; q < nd; q++) {
-                    int j = dofs[q];
-                    if (j < 0)
+                /* Node pair (a, b) with A <= B: block (A, B) of column (B, j) starts 3 k
+                 * rows into K's column and k rows into M's, k = A's place among B's
+                 * neighbours. */
+                for (int b = 0; b < npe; b++) {
+                    int B = en[b];
+                    if (mesh->fixed[B])
                         continue;
-                    for (size_t p = 0; p < nd; p++) {
-                        int i = dofs[p];
-                        if (i < 0 || i > j)
+                    for (int a = 0; a < npe; a++) {
+                        int A = en[a];
+                        if (A > B || mesh->fixed[A])
                             continue;
-                        long at = find_row(Ap, Ai, j, i);
-#pragma omp atomic
-                        Kx[at] += Ke[p + q * nd];
-#pragma omp atomic
-                        Mx[at] += Me[p + q * nd];
+                        int k = find_node(adj, adj_p[B], adj_p[B + 1], A) - adj_p[B];
+                        for (int j = 0; j < 3; j++) {
+                            int col = out->dof[3 * (size_t)B + (size_t)j];
+                            const double *ke = Ke + (size_t)(3 * a) + (size_t)(3 * b + j) * nd;
+                            double *kx = Kx + Kp[col] + 3 * k;
+                            for (int i = 0; i < (A < B ? 3 : j + 1); i++)
+                                kx[i] += ke[i];
+                            Mx[Mp[col] + k] += Mn[a + b * npe];
+                        }
                     }
                 }
             }
-            free(Ke);
-            free(Me);
+            }
         }
-        if (bad == 2)
-            st = sq_error(ctx, SQ_ERR_NOMEM, "fem: no memory for element matrices");
-        else if (bad)
+        if (bad)
             st = sq_error(ctx, SQ_ERR_INPUT,
                           "fem: element %ld has a non-positive Jacobian (inverted or "
                           "degenerate)",
@@ -231,6 +294,7 @@ done:
     free(adj_p);
     free(adj);
     free(mark);
+    free(order);
     if (st != SQ_OK)
         sq_fem_system_free(out, cc);
     return st;

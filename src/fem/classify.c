@@ -48,18 +48,32 @@ void sq_fem_ring_field(const sq_fem_mesh *mesh, const double *u, size_t *nr, siz
 
 void sq_fem_classify(const sq_fem_mesh *m, const double *u, sq_fem_mode *mode)
 {
+    sq_fem_classify_ctx(NULL, m, u, mode);
+}
+
+sq_status sq_fem_classify_ctx(sq_ctx *ctx, const sq_fem_mesh *m, const double *u,
+                              sq_fem_mode *mode)
+{
     size_t nt = m->ring_nt, nrmax = m->ring_nr;
-    double *f = malloc(nrmax * nt * sizeof(double));
-    double *g = malloc(nt * sizeof(double));
-    double *power = calloc(nt / 2 + 1, sizeof(double));
-    double *re = malloc(nrmax * sizeof(double)), *im = malloc(nrmax * sizeof(double));
-    gsl_fft_real_wavetable *wt = gsl_fft_real_wavetable_alloc(nt);
-    gsl_fft_real_workspace *ws = gsl_fft_real_workspace_alloc(nt);
+    sq_status st = SQ_OK;
+    double *f = sq_calloc(ctx, nrmax * nt, sizeof(double));
+    double *power = sq_calloc(ctx, nt / 2 + 1, sizeof(double));
+    double *re = sq_calloc(ctx, nrmax, sizeof(double)), *im = sq_calloc(ctx, nrmax, sizeof(double));
+    gsl_fft_real_wavetable *wt = NULL;
+    gsl_fft_real_workspace *ws = NULL;
     mode->family = SQ_FEM_OUT_OF_PLANE;
     mode->nodal_diameters = -1;
     mode->nodal_circles = -1;
-    if (!f || !g || !power || !re || !im || !wt || !ws)
+    if (!f || !power || !re || !im) {
+        st = SQ_ERR_NOMEM;
         goto done;
+    }
+    wt = gsl_fft_real_wavetable_alloc(nt);
+    ws = gsl_fft_real_workspace_alloc(nt);
+    if (!wt || !ws) {
+        st = sq_error(ctx, SQ_ERR_NOMEM, "fem: no memory for a %zu-point FFT", nt);
+        goto done;
+    }
     double energy[3];
     size_t nr = 0;
     for (int c = 0; c < 3; c++) {
@@ -115,7 +129,6 @@ void sq_fem_classify(const sq_fem_mesh *m, const double *u, sq_fem_mode *mode)
     mode->nodal_circles = changes;
 done:
     free(f);
-    free(g);
     free(power);
     free(re);
     free(im);
@@ -123,4 +136,5 @@ done:
         gsl_fft_real_wavetable_free(wt);
     if (ws)
         gsl_fft_real_workspace_free(ws);
+    return st;
 }

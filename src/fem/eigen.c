@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include <arpack.h>
+#include <cblas.h>
 
 #include "eigen_impl.h"
 
@@ -51,13 +52,17 @@ sq_status sq_eigen_result_alloc(sq_ctx *ctx, size_t n, size_t count, sq_eigen_re
  * ratio, which bounds the order of the highest eigenvalue from below (Rayleigh quotient
  * of a unit vector).  Far below the lowest elastic mode, yet well clear of the rounding
  * (about 1e-16 lambda_max) that leaves rigid-body eigenvalues not exactly zero. */
-static double auto_shift(const cholmod_sparse *K, const cholmod_sparse *M)
+static sq_status auto_shift(sq_ctx *ctx, const cholmod_sparse *K, const cholmod_sparse *M,
+                            double *sigma)
 {
     size_t n = K->nrow;
-    double *dk = calloc(n, sizeof *dk), *dm = calloc(n, sizeof *dm);
+    double *dk = sq_calloc(ctx, n, sizeof *dk), *dm = sq_calloc(ctx, n, sizeof *dm);
     double best = 0;
-    if (!dk || !dm)
+    sq_status st = SQ_OK;
+    if (!dk || !dm) {
+        st = SQ_ERR_NOMEM;
         goto done;
+    }
     const cholmod_sparse *A[2] = {K, M};
     double *d[2] = {dk, dm};
     for (int a = 0; a < 2; a++) {
@@ -73,10 +78,11 @@ static double auto_shift(const cholmod_sparse *K, const cholmod_sparse *M)
     for (size_t j = 0; j < n; j++)
         if (dm[j] > 0 && dk[j] / dm[j] > best)
             best = dk[j] / dm[j];
+    *sigma = -1e-9 * (best > 0 ? best : 1.0);
 done:
     free(dk);
     free(dm);
-    return -1e-9 * (best > 0 ? best : 1.0);
+    return st;
 }
 
 /* A CHOLMOD dense header over caller memory (no copy). */
@@ -104,14 +110,30 @@ static cholmod_sparse *upper_of(cholmod_sparse *A, cholmod_common *cc, int *owne
     return cholmod_copy(A, 1, 1, cc);
 }
 
-/* Factorise S = K - sigma M (upper).  LL' first; LDL' when S is indefinite. */
-static sq_status factorise(sq_ctx *ctx, cholmod_sparse *S, cholmod_common *cc, double sigma,
-                           cholmod_factor **Lout)
+/* Symbolic analysis with the given ordering (NULL: CHOLMOD's default strategy). */
+static cholmod_factor *analyze(cholmod_sparse *S, int *perm, cholmod_common *cc)
 {
-    cholmod_factor *L = cholmod_analyze(S, cc);
+    if (!perm)
+        return cholmod_analyze(S, cc);
+    int nm = cc->nmethods, ord = cc->method[0].ordering, po = cc->postorder;
+    cc->nmethods = 1;
+    cc->method[0].ordering = CHOLMOD_GIVEN;
+    cc->postorder = 1; /* an equivalent reordering: same fill, bigger supernodes */
+    cholmod_factor *L = cholmod_analyze_p(S, perm, NULL, 0, cc);
+    cc->nmethods = nm;
+    cc->method[0].ordering = ord;
+    cc->postorder = po;
+    return L;
+}
+
+/* Factorise S = K - sigma M (upper).  LL' first; LDL' when S is indefinite. */
+static sq_status factorise(sq_ctx *ctx, cholmod_sparse *S, int *perm, cholmod_common *cc,
+                           double sigma, cholmod_factor **Lout)
+{
+    cholmod_factor *L = analyze(S, perm, cc);
     if (!L)
-        return sq_error(ctx, SQ_ERR_LIBRARY, "eigen: CHOLMOD analyze failed (status %d)",
-                        cc->status);
+        return sq_error(ctx, cc->status == CHOLMOD_OUT_OF_MEMORY ? SQ_ERR_NOMEM : SQ_ERR_LIBRARY,
+                        "eigen: CHOLMOD analyze failed (status %d)", cc->status);
     cholmod_factorize(S, L, cc);
     if (cc->status == CHOLMOD_NOT_POSDEF || L->minor < L->n) {
         /* An indefinite shift (sigma inside the spectrum): LDL' without pivoting works for
@@ -120,7 +142,7 @@ static sq_status factorise(sq_ctx *ctx, cholmod_sparse *S, cholmod_common *cc, d
         int sn = cc->supernodal, fl = cc->final_ll;
         cc->supernodal = CHOLMOD_SIMPLICIAL;
         cc->final_ll = 0;
-        L = cholmod_analyze(S, cc);
+        L = analyze(S, perm, cc);
         if (L)
             cholmod_factorize(S, L, cc);
         cc->supernodal = sn;
@@ -139,6 +161,36 @@ static sq_status factorise(sq_ctx *ctx, cholmod_sparse *S, cholmod_common *cc, d
     }
     *Lout = L;
     return SQ_OK;
+}
+
+/* Factor of K - sigma M: formed on K's pattern when M's lies inside it (finite elements),
+ * else by cholmod_add; ordered on the DOF-block graph when there is one. */
+static sq_status shifted_factor(sq_ctx *ctx, cholmod_sparse *Ku, cholmod_sparse *Mu,
+                                double sigma, cholmod_common *cc, cholmod_factor **L)
+{
+    size_t nnz = (size_t)((int *)Ku->p)[Ku->ncol];
+    double *Sx = sq_calloc(ctx, nnz ? nnz : 1, sizeof(double));
+    if (!Sx)
+        return SQ_ERR_NOMEM;
+    cholmod_sparse view = *Ku, *S = &view, *added = NULL;
+    view.x = Sx;
+    if (!sq_eigen_shift_on_pattern(Ku, Mu, sigma, Sx)) {
+        free(Sx);
+        Sx = NULL;
+        double alpha[2] = {1, 0}, beta[2] = {-sigma, 0};
+        S = added = cholmod_add(Ku, Mu, alpha, beta, 1, 1, cc);
+        if (!S)
+            return sq_error(ctx, SQ_ERR_NOMEM, "eigen: cannot form K - sigma M (status %d)",
+                            cc->status);
+    }
+    int *perm = NULL;
+    sq_status st = sq_eigen_block_ordering(ctx, S, cc, &perm);
+    if (st == SQ_OK)
+        st = factorise(ctx, S, perm, cc, sigma, L);
+    free(perm);
+    free(Sx);
+    cholmod_free_sparse(&added, cc);
+    return st;
 }
 
 /* One ARPACK run for nev pairs nearest sigma.  Fills out (ascending, converged only). */
@@ -366,7 +418,9 @@ sq_status sq_eigen_solve(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M, chol
     if (!(opt->tol >= 0) || opt->max_iterations < 1)
         return sq_error(ctx, SQ_ERR_INPUT, "eigen: tol = %g (want >= 0), max_iterations = %d "
                         "(want >= 1)", opt->tol, opt->max_iterations);
-    want.sigma = isnan(opt->sigma) ? auto_shift(K, M) : opt->sigma;
+    want.sigma = opt->sigma;
+    if (isnan(want.sigma) && (st = auto_shift(ctx, K, M, &want.sigma)) != SQ_OK)
+        return st;
 
     int dense = opt->method == SQ_EIGEN_DENSE;
     if (opt->method == SQ_EIGEN_AUTO)
@@ -381,20 +435,20 @@ sq_status sq_eigen_solve(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M, chol
                       n - 2, n, want.count);
     } else {
         int ko = 0, mo = 0;
-        cholmod_sparse *Ku = upper_of(K, cc, &ko), *Mu = upper_of(M, cc, &mo), *S = NULL;
+        cholmod_sparse *Ku = upper_of(K, cc, &ko), *Mu = upper_of(M, cc, &mo);
         cholmod_factor *L = NULL;
-        double alpha[2] = {1, 0}, beta[2] = {-want.sigma, 0};
-        if (Ku && Mu)
-            S = cholmod_add(Ku, Mu, alpha, beta, 1, 1, cc);
-        if (!S) {
-            st = sq_error(ctx, SQ_ERR_NOMEM, "eigen: cannot form K - sigma M (status %d)",
+        if (!Ku || !Mu)
+            st = sq_error(ctx, SQ_ERR_NOMEM, "eigen: cannot copy K or M (status %d)",
                           cc->status);
-        } else {
-            st = factorise(ctx, S, cc, want.sigma, &L);
-            cholmod_free_sparse(&S, cc);
-        }
+        else
+            st = shifted_factor(ctx, Ku, Mu, want.sigma, cc, &L);
         if (st == SQ_OK)
             st = sq_progress(ctx, 0.3, "eigen");
+        /* One BLAS thread for the Lanczos phase: its triangular solves and vector updates
+         * are memory-bound level-2 calls, which idle threads only slow down (they spin
+         * between calls and take the core from the solve). */
+        int blas_threads = openblas_get_num_threads();
+        openblas_set_num_threads(1);
         if (st == SQ_OK && !want.band) {
             st = arpack_run(ctx, Mu, L, cc, want.count, want.sigma, opt->tol,
                             opt->max_iterations, out);
@@ -422,6 +476,7 @@ sq_status sq_eigen_solve(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M, chol
                 out->converged = m;
             }
         }
+        openblas_set_num_threads(blas_threads);
         cholmod_free_factor(&L, cc);
         if (ko)
             cholmod_free_sparse(&Ku, cc);

@@ -19,6 +19,16 @@ sq_status sq_eigen_dense(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M,
 /* Allocate out's arrays for `count` pairs of order n (vectors left zero). */
 sq_status sq_eigen_result_alloc(sq_ctx *ctx, size_t n, size_t count, sq_eigen_result *out);
 
+/* Sx = K - sigma M on K's pattern (both upper, packed, sorted).  Returns 0 (Sx partly
+ * written) when M has an entry outside K's pattern. */
+int sq_eigen_shift_on_pattern(const cholmod_sparse *K, const cholmod_sparse *M, double sigma,
+                              double *Sx);
+/* A fill-reducing ordering of the upper, packed, sorted A by nested dissection of the
+ * quotient graph of its column blocks; *perm = NULL (CHOLMOD chooses) when A has no such
+ * blocks or the dissection fails.  SQ_ERR_NOMEM when an array cannot be allocated. */
+sq_status sq_eigen_block_ordering(sq_ctx *ctx, const cholmod_sparse *A, cholmod_common *cc,
+                                  int **perm);
+
 /* The value of A(i, j) convention: visit every stored entry of a symmetric matrix as
  * (i, j, v) in the upper triangle (i <= j), whatever its stype.  Returns 0 on a full
  * (stype 0) matrix's lower entries, which are skipped. */

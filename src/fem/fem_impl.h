@@ -13,6 +13,24 @@ const signed char (*sq_fem_natural_nodes(void))[3];
  * hexahedron at natural coordinates xi. */
 void sq_fem_shape(int nn, const double xi[3], double *N, double (*dN)[3]);
 
+/* Full Gauss rule of an 8- or 20-node hexahedron (2x2x2 or 3x3x3 points) with the shape
+ * functions and their natural derivatives at each point, computed once per mesh. */
+typedef struct {
+    int nn, ng;
+    double w[27];
+    double N[27][20];
+    double dN[27][20][3];
+} sq_fem_rule;
+void sq_fem_rule_init(int nn, sq_fem_rule *rule);
+/* sq_fem_element on a prepared rule, the mass as the nn x nn node mass Mn (M_(ai)(bj) =
+ * delta_ij Mn[a + b nn]).  Returns -1 with *bad_det on a non-positive Jacobian. */
+int sq_fem_element_rule(const sq_fem_rule *rule, const double *xyz, const sq_material *mat,
+                        double *Ke, double *Mn, double *bad_det);
+
+/* sq_fem_classify with its arrays from sq_calloc(ctx): SQ_ERR_NOMEM when one fails. */
+sq_status sq_fem_classify_ctx(sq_ctx *ctx, const sq_fem_mesh *mesh, const double *u,
+                              sq_fem_mode *mode);
+
 /* Visit every geometry problem of a model: key (in section) and message. */
 typedef void (*sq_fem_problem_fn)(void *user, const char *section, const char *key,
                                   const char *message);

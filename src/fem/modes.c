@@ -92,7 +92,11 @@ sq_status sq_fem_modes_solve(sq_ctx *ctx, const sq_fem_mesh *mesh, const sq_mate
             u[i] = sys.dof[i] >= 0 ? x[sys.dof[i]] : 0;
         md->frequency_hz = sqrt(fmax(er.omega2[k], 0)) / SQ_TWO_PI;
         md->residual = er.residual[k];
-        sq_fem_classify(mesh, u, md);
+        sq_status cs = sq_fem_classify_ctx(ctx, mesh, u, md);
+        if (cs != SQ_OK) {
+            st = cs;
+            goto done;
+        }
         if (rigid)
             md->family = SQ_FEM_RIGID;
     }
