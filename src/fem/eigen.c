@@ -134,7 +134,13 @@ static sq_status factorise(sq_ctx *ctx, cholmod_sparse *S, int *perm, cholmod_co
     if (!L)
         return sq_error(ctx, cc->status == CHOLMOD_OUT_OF_MEMORY ? SQ_ERR_NOMEM : SQ_ERR_LIBRARY,
                         "eigen: CHOLMOD analyze failed (status %d)", cc->status);
+    /* BLAS threads pay off on large supernodes only: below some 2e9 flops (a few tenths of
+     * a second on one core) waking and spinning them costs more than they save. */
+    int blas_threads = openblas_get_num_threads();
+    if (cc->fl < 2e9)
+        openblas_set_num_threads(1);
     cholmod_factorize(S, L, cc);
+    openblas_set_num_threads(blas_threads);
     if (cc->status == CHOLMOD_NOT_POSDEF || L->minor < L->n) {
         /* An indefinite shift (sigma inside the spectrum): LDL' without pivoting works for
          * these matrices unless sigma hits an eigenvalue. */
