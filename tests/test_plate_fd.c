@@ -195,6 +195,32 @@ int main(void)
         sq_plate_modes_free(&fd);
     }
 
+    /* 3b. A small free hole: no ghost rings inside r = b, so dr > b / 1.5 is allowed (21 nodes:
+     * dr = 6.4 mm, b = 5 mm); against the exact solution, with the error falling 4x
+     * ((2,0) (3,0) (1,1): -0.56% -1.00% -0.58% on 21 x 64, 4.0x less on 41 x 128). */
+    {
+        sq_disc hole = rotor;
+        hole.inner_radius = 0.005;
+        hole.inner_edge = SQ_EDGE_FREE;
+        sq_plate_options o;
+        sq_plate_defaults(&o);
+        o.count = 4;
+        sq_plate_modes ex, c1 = fd_modes(ctx, &hole, 21, 64, 8), c2 = fd_modes(ctx, &hole, 41, 128, 8);
+        SQ_CHECK_STATUS(sq_plate_modes_exact(ctx, &hole, &o, &ex), SQ_OK, ctx);
+        for (size_t k = 0; k < ex.count; k++) {
+            int n = ex.modes[k].nodal_diameters, sc = ex.modes[k].nodal_circles;
+            double fe = ex.modes[k].frequency_hz;
+            SQ_CHECK_REL(freq_of(&c2, n, sc), fe, 0.01, "sq_plate_modes_exact, free-free, b/a = 0.04");
+            /* (0, 1) falls 9x (-0.29%, -0.032%): its h^2 term nearly cancels, no clean ratio */
+            if (n >= 1)
+                SQ_CHECK_REL((freq_of(&c1, n, sc) - fe) / (freq_of(&c2, n, sc) - fe), 4.0, 0.15,
+                             "small free hole: error ratio 4 on halving");
+        }
+        sq_plate_modes_free(&ex);
+        sq_plate_modes_free(&c1);
+        sq_plate_modes_free(&c2);
+    }
+
     /* 4. The decomposition and the stability limit against the assembled operator. */
     check_dense(ctx, &rotor, 7, 8);
     check_dense(ctx, &rotor, 5, 5); /* the thesis grid: theta offsets wrap onto each other */
