@@ -72,7 +72,8 @@ static void check_dense(sq_ctx *ctx, const sq_disc *d, size_t nr, size_t nt)
     double kmax = 0, kasym = 0;
     for (size_t r = 0; r < n; r++)
         for (size_t c = 0; c < n; c++) {
-            double krc = m->area[r / nt] * dense[r * n + c], kcr = m->area[c / nt] * dense[c * n + r];
+            double krc = m->area[r / nt] * dense[r * n + c];
+            double kcr = m->area[c / nt] * dense[c * n + r];
             kmax = fmax(kmax, fabs(krc));
             kasym = fmax(kasym, fabs(krc - kcr));
         }
@@ -205,12 +206,14 @@ int main(void)
         sq_plate_options o;
         sq_plate_defaults(&o);
         o.count = 4;
-        sq_plate_modes ex, c1 = fd_modes(ctx, &hole, 21, 64, 8), c2 = fd_modes(ctx, &hole, 41, 128, 8);
+        sq_plate_modes ex, c1 = fd_modes(ctx, &hole, 21, 64, 8);
+        sq_plate_modes c2 = fd_modes(ctx, &hole, 41, 128, 8);
         SQ_CHECK_STATUS(sq_plate_modes_exact(ctx, &hole, &o, &ex), SQ_OK, ctx);
         for (size_t k = 0; k < ex.count; k++) {
             int n = ex.modes[k].nodal_diameters, sc = ex.modes[k].nodal_circles;
             double fe = ex.modes[k].frequency_hz;
-            SQ_CHECK_REL(freq_of(&c2, n, sc), fe, 0.01, "sq_plate_modes_exact, free-free, b/a = 0.04");
+            SQ_CHECK_REL(freq_of(&c2, n, sc), fe, 0.01,
+                         "sq_plate_modes_exact, free-free, b/a = 0.04");
             /* (0, 1) falls 9x (-0.29%, -0.032%): its h^2 term nearly cancels, no clean ratio */
             if (n >= 1)
                 SQ_CHECK_REL((freq_of(&c1, n, sc) - fe) / (freq_of(&c2, n, sc) - fe), 4.0, 0.15,
