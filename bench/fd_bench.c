@@ -70,7 +70,8 @@ static void copy_bandwidth(size_t n, int reps, double *wall_best, double *cpu_ra
 
 int main(int argc, char **argv)
 {
-    size_t nr = argc > 1 ? (size_t)atol(argv[1]) : 101, nt = argc > 2 ? (size_t)atol(argv[2]) : 8192;
+    size_t nr = argc > 1 ? (size_t)atol(argv[1]) : 101;
+    size_t nt = argc > 2 ? (size_t)atol(argv[2]) : 8192;
     size_t steps = argc > 3 ? (size_t)atol(argv[3]) : 400;
     sq_ctx *ctx = sq_ctx_create();
     sq_disc d = {0.045, 0.133, 0.012, SQ_EDGE_CLAMPED, SQ_EDGE_FREE, {1.2e11, 0.211, 7200}};

@@ -1,7 +1,8 @@
 /* test_plate_fd_response.c: forced response of the finite-difference plate: discrete energy
- * conservation (central difference and Newmark, held and free edges), the explicit stability limit, the static
- * uniform load against the axisymmetric closed form, the damped response settling on the
- * static solution, and the hammer spectrum peaking at the operator's own frequencies. */
+ * conservation (central difference and Newmark, held and free edges), the explicit stability
+ * limit, the static uniform load against the axisymmetric closed form, the damped response
+ * settling on the static solution, and the hammer spectrum peaking at the operator's own
+ * frequencies. */
 #include <lapacke.h>
 #include <stdlib.h>
 

@@ -1,6 +1,6 @@
 /* fd_model.c: the polar grid, the discrete plate operator (its stencil weights and the CSR
- * matrix; the matrix-free product is in fd_kernel.c), node look-up; the Kronecker structure A = sum_p radial[p] (x) T^p is explained in
- * docs/theory-fd.md. */
+ * matrix; the matrix-free product is in fd_kernel.c), node look-up; the Kronecker structure
+ * A = sum_p radial[p] (x) T^p is explained in docs/theory-fd.md. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>

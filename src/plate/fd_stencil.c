@@ -226,7 +226,8 @@ static sq_status energy_radial(sq_ctx *ctx, ctx_t *c, sq_fd_model *m, form *W)
             mu = rad(m, (double)k) * dr * dth / 2;
         } else if (inner || outer) {
             /* held edge: (L w)_e couples only to the ring inside, w_(e-d); the weight makes
-             * mu_e L_(e,e-d) = mu_(e-d) L_(e-d,e) = r_(e-d/2) dth / dr, i.e. the ghost scheme's rows */
+             * mu_e L_(e,e-d) = mu_(e-d) L_(e-d,e) = r_(e-d/2) dth / dr: the ghost scheme's
+             * rows */
             laplacian(c, W, k, &L);
             double le = L.c[k - d - L.lo][0];
             for (int q = 0; q < WIN; q++)
