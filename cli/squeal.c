@@ -44,23 +44,17 @@ static const sq_cli_option *find_option(const sq_cli_command *c, const char *nam
     return NULL;
 }
 
-/* Split "--name=value" or take the next argument.  Returns -1 on a missing value. */
-static int option_value(int argc, char **argv, int *i, char *name, size_t size, const char **value)
+/* Split "--name=value" into name and value (NULL when there is no '='). */
+static void option_value(const char *option, char *name, size_t size, const char **value)
 {
-    const char *arg = argv[*i] + 2;
+    const char *arg = option + 2;
     const char *eq = strchr(arg, '=');
     size_t n = eq ? (size_t)(eq - arg) : strlen(arg);
     if (n >= size)
         n = size - 1;
     memcpy(name, arg, n);
     name[n] = '\0';
-    if (eq) {
-        *value = eq + 1;
-        return 1;
-    }
-    *value = NULL;
-    return 0;
-    (void)argc;
+    *value = eq ? eq + 1 : NULL;
 }
 
 static int needs_value(int argc, char **argv, int *i, const char **value)
@@ -84,7 +78,7 @@ static int parse(sq_cli *cli, int argc, char **argv)
         }
         char name[64];
         const char *value;
-        option_value(argc, argv, &i, name, sizeof name, &value);
+        option_value(argv[i], name, sizeof name, &value);
         if (strcmp(name, "help") == 0) {
             print_command_help(c);
             return 1;
