@@ -58,49 +58,56 @@ int main(void)
             SQ_TEST_SKIP("cannot locate the source tree (set SQ_SOURCE_DIR)");
         *cut = '\0';
     }
-    char text[4096];
     /* mu = 0, 0.5, 1: the onset mu_c = 0.4 lies in the first interval and is bisected (to
      * 1e-3, and zoomed with 3 points: the same code paths as finer ones, fewer allocations,
-     * so the test stays quick under valgrind). */
-    snprintf(text, sizeof text,
-             "[matrices]\nmass = %s/examples/cea-2dof/M.mtx\n"
-             "stiffness = %s/examples/cea-2dof/K.mtx\n"
-             "friction_stiffness = %s/examples/cea-2dof/F.mtx\n"
-             "[cea]\nmu_start = 0\nmu_stop = 1\nmu_count = 3\nmu_rtol = 1e-3\n"
-             "merge_points = 3\n",
-             src, src, src);
+     * so the test stays quick under valgrind).  Twice: the reduced solver, and the full
+     * space, which for 2 DOFs is the dense QZ path (Arnoldi needs 2 more Ritz values than
+     * it seeks, and past the merge all four eigenvalues have the same modulus). */
+    static const char *const methods[] = {"", "method = full\nmodes = 2\n"};
     char outdir[] = "/tmp/sq_cea_alloc_XXXXXX";
     SQ_CHECK(mkdtemp(outdir) != NULL, "temporary directory");
     sq_ctx *ctx = sq_ctx_create();
-    int nomem = 0, ok = 0;
-    double mu_c = NAN;
-    size_t nmerges = 0;
-    /* Fail the k-th sq_calloc, k = 0, 1, ..., until the whole analysis succeeds. */
-    for (long k = 0; k < 5000; k++) {
-        sq_ctx_fail_alloc_after(ctx, k);
-        sq_status st = analyse(ctx, text, outdir, &mu_c, &nmerges);
-        SQ_CHECK(st == SQ_OK || st == SQ_ERR_NOMEM, "only success or out of memory");
-        if (st != SQ_OK && st != SQ_ERR_NOMEM)
-            fprintf(stderr, "k = %ld: status %d: %s\n", k, (int)st, sq_ctx_last_error(ctx));
-        nomem += st == SQ_ERR_NOMEM;
-        if (st != SQ_ERR_NOMEM) {
-            ok = st == SQ_OK;
-            break;
+    for (int v = 0; v < 2; v++) {
+        char text[4096];
+        snprintf(text, sizeof text,
+                 "[matrices]\nmass = %s/examples/cea-2dof/M.mtx\n"
+                 "stiffness = %s/examples/cea-2dof/K.mtx\n"
+                 "friction_stiffness = %s/examples/cea-2dof/F.mtx\n"
+                 "[cea]\nmu_start = 0\nmu_stop = 1\nmu_count = 3\nmu_rtol = 1e-3\n"
+                 "merge_points = 3\n%s",
+                 src, src, src, methods[v]);
+        int nomem = 0, ok = 0;
+        double mu_c = NAN;
+        size_t nmerges = 0;
+        /* Fail the k-th sq_calloc, k = 0, 1, ..., until the whole analysis succeeds. */
+        for (long k = 0; k < 5000; k++) {
+            sq_ctx_fail_alloc_after(ctx, k);
+            sq_status st = analyse(ctx, text, outdir, &mu_c, &nmerges);
+            SQ_CHECK(st == SQ_OK || st == SQ_ERR_NOMEM, "only success or out of memory");
+            if (st != SQ_OK && st != SQ_ERR_NOMEM)
+                fprintf(stderr, "k = %ld: status %d: %s\n", k, (int)st, sq_ctx_last_error(ctx));
+            nomem += st == SQ_ERR_NOMEM;
+            if (st != SQ_ERR_NOMEM) {
+                ok = st == SQ_OK;
+                break;
+            }
         }
-    }
-    sq_ctx_fail_alloc_after(ctx, -1);
-    printf("%d allocation failures handled before success\n", nomem);
-    SQ_CHECK(nomem > 20 && ok, "allocations failed (sweep and bisection reached) and then succeeded");
-    /* The surviving run still answers: mu_c = ((k11-k22)^2 + 4 k12 k21) / (4 k21 k3) = 0.4
-     * for the example's k11 = 4e6, k22 = 6e6, k12 = k21 = 1e6, k3 = 5e6 (issue 5). */
-    SQ_CHECK_REL(mu_c, 0.4, 1e-3, "two-DOF closed-form critical friction (bisection to 1e-3)");
-    SQ_CHECK(nmerges == 1, "the onset was zoomed (its allocations were failed too)");
-    const char *names[] = {"cea_modes.csv", "cea_steps.csv", "cea_critical.csv", "cea_basis.csv",
-                           "cea_merge.csv"};
-    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
-        char path[1200];
-        snprintf(path, sizeof path, "%s/%s", outdir, names[i]);
-        SQ_CHECK(remove(path) == 0, "table written by the successful run");
+        sq_ctx_fail_alloc_after(ctx, -1);
+        printf("%s: %d allocation failures handled before success\n", v ? "full" : "reduced",
+               nomem);
+        SQ_CHECK(nomem > 20 && ok,
+                 "allocations failed (sweep and bisection reached) and then succeeded");
+        /* The surviving run still answers: mu_c = ((k11-k22)^2 + 4 k12 k21) / (4 k21 k3) =
+         * 0.4 for the example's k11 = 4e6, k22 = 6e6, k12 = k21 = 1e6, k3 = 5e6 (issue 5). */
+        SQ_CHECK_REL(mu_c, 0.4, 1e-3, "two-DOF closed-form critical friction (bisection to 1e-3)");
+        SQ_CHECK(nmerges == 1, "the onset was zoomed (its allocations were failed too)");
+        const char *names[] = {"cea_modes.csv", "cea_steps.csv", "cea_critical.csv",
+                               "cea_merge.csv", "cea_basis.csv"};
+        for (size_t i = 0; i < (v ? 4u : 5u); i++) { /* no basis table for the full space */
+            char path[1200];
+            snprintf(path, sizeof path, "%s/%s", outdir, names[i]);
+            SQ_CHECK(remove(path) == 0, "table written by the successful run");
+        }
     }
     remove(outdir);
     sq_ctx_free(ctx);

@@ -187,11 +187,88 @@ static void solvers(sq_ctx *ctx)
     sq_cea_system_free(sys);
 }
 
+/* The full-space unsymmetric shift-invert Arnoldi (UMFPACK LU of the shifted matrix, ARPACK
+ * dnaupd on the 2n state) against the reduced solver with a complete basis (dense dgeev of
+ * the 2n companion in modal coordinates: exact, an independent formulation), on a 372-DOF
+ * linear-element disc-pad model at friction values where the compared modes are well
+ * separated (relative gaps >= 2e-4, so no nearly defective pair amplifies round-off; the one
+ * merged pair, at 6.4 kHz, is split by its +-sigma). */
+static void arnoldi(sq_ctx *ctx)
+{
+    sq_cea_system *sys = build(ctx, 1, 2, 16, 45, 0);
+    SQ_CHECK(sys != NULL, "linear-element model");
+    if (!sys)
+        return;
+    const double mus[] = {0.1, 0.3};
+    for (size_t m = 0; m < sizeof mus / sizeof mus[0]; m++) {
+        sq_cea_options opt;
+        sq_cea_defaults(&opt);
+        opt.mu_start = opt.mu_stop = mus[m];
+        opt.mu_count = 1;
+        opt.merge_points = 0;
+        opt.modes = sys->n; /* complete basis */
+        sq_cea_result red, full;
+        SQ_CHECK_STATUS(sq_cea_run(ctx, sys, &opt, &red), SQ_OK, ctx);
+        opt.method = SQ_CEA_FULL;
+        opt.full_dense_max = 0; /* Arnoldi, not QZ */
+        opt.modes = 16;
+        SQ_CHECK_STATUS(sq_cea_run(ctx, sys, &opt, &full), SQ_OK, ctx);
+        if (red.nsteps != 1 || full.nsteps != 1)
+            goto next;
+        const sq_cea_step *a = &red.steps[0], *b = &full.steps[0];
+        SQ_CHECK(b->count == 16, "Arnoldi: 16 complex modes");
+        double top = b->count ? b->modes[b->count - 1].frequency_hz : 0;
+        size_t below = 0;
+        for (size_t i = 0; i < a->count; i++)
+            below += a->modes[i].frequency_hz <= top * (1 + 1e-9);
+        SQ_CHECK(below == b->count, "Arnoldi finds every mode below its highest (no gap)");
+        /* Each Arnoldi eigenvalue against the nearest reduced one (the members of a merged
+         * pair share a frequency, so their order is arbitrary).  Tolerance: ARPACK's relative
+         * residual tolerance 1e-12 (full.c) times the eigenvalue's condition, at most
+         * |s| / gap (gap: distance to the nearest other eigenvalue; first-order perturbation).
+         * The unstable modes' real parts, small against |s|, to 1e-6 of themselves. */
+        size_t unstable_a = 0, unstable_b = 0;
+        double worst = 0;
+        for (size_t i = 0; i < a->count; i++)
+            unstable_a += a->modes[i].unstable && a->modes[i].frequency_hz <= top * (1 + 1e-9);
+        for (size_t j = 0; j < b->count; j++) {
+            double complex sb = b->modes[j].sigma + I * b->modes[j].omega;
+            double best = INFINITY, gap = INFINITY;
+            size_t at = 0;
+            for (size_t i = 0; i < a->count; i++) {
+                double d = cabs(sb - (a->modes[i].sigma + I * a->modes[i].omega));
+                if (d < best)
+                    best = d, at = i;
+            }
+            for (size_t i = 0; i < b->count; i++)
+                if (i != j)
+                    gap = fmin(gap, cabs(sb - (b->modes[i].sigma + I * b->modes[i].omega)));
+            double tol = 1e-12 * fmax(1, cabs(sb) / gap);
+            worst = fmax(worst, best / cabs(sb) / tol);
+            SQ_CHECK(best <= tol * cabs(sb), "Arnoldi = complete-basis reduction: |ds| / |s|");
+            if (b->modes[j].unstable) {
+                unstable_b++;
+                SQ_CHECK_REL(b->modes[j].sigma, a->modes[at].sigma, 1e-6,
+                             "unstable mode's real part: Arnoldi vs reduction");
+            }
+        }
+        SQ_CHECK(unstable_a == unstable_b && unstable_b > 0,
+                 "the same modes unstable in both (a merged pair near 6.4 kHz)");
+        printf("mu = %.2f: %zu DOF, %zu Arnoldi modes up to %.0f Hz, %zu unstable, worst "
+               "error / tolerance %.3g\n", mus[m], sys->n, b->count, top, unstable_b, worst);
+    next:
+        sq_cea_result_free(&red);
+        sq_cea_result_free(&full);
+    }
+    sq_cea_system_free(sys);
+}
+
 int main(void)
 {
     sq_ctx *ctx = sq_ctx_create();
     resultants(ctx);
     solvers(ctx);
+    arnoldi(ctx);
     sq_ctx_free(ctx);
     SQ_TEST_DONE();
 }

@@ -34,13 +34,17 @@ static cholmod_sparse *add(cholmod_sparse *A, double alpha, cholmod_sparse *B, d
 typedef struct {
     size_t n;
     double sigma;
+    double w0;                   /* velocity scale: the iteration runs on [a; b / w0] */
     cholmod_sparse *Q, *M, *DsM; /* Q = sigma^2 M + sigma D + S; DsM = D + sigma M */
     void *numeric;
     double *rhs, *tmp;
 } shift_invert;
 
 /* y = (A - sigma B)^-1 B x for x = [a; b]:
- *   y1 = -Q^-1 (M b + (D + sigma M) a),  y2 = a + sigma y1. */
+ *   y1 = -Q^-1 (M b + (D + sigma M) a),  y2 = a + sigma y1,
+ * in the balanced state [a; b / w0] (a similarity transform, same eigenvalues): velocities
+ * b = s a are |s| times the displacements, and without balancing ARPACK's Euclidean residual
+ * test sees the displacement half (the one returned) only to |s| times its tolerance. */
 static int apply(shift_invert *op, const double *x, double *y)
 {
     size_t n = op->n;
@@ -48,12 +52,37 @@ static int apply(shift_invert *op, const double *x, double *y)
     sq_cea_spmm(op->M, b, 1, op->rhs);
     sq_cea_spmm(op->DsM, a, 1, op->tmp);
     for (size_t i = 0; i < n; i++)
-        op->rhs[i] = -(op->rhs[i] + op->tmp[i]);
+        op->rhs[i] = -(op->w0 * op->rhs[i] + op->tmp[i]);
     int status = umfpack_di_solve(UMFPACK_A, op->Q->p, op->Q->i, op->Q->x, y, op->rhs,
                                   op->numeric, NULL, NULL);
     for (size_t i = 0; i < n; i++)
-        y[n + i] = a[i] + op->sigma * y[i];
+        y[n + i] = (a[i] + op->sigma * y[i]) / op->w0;
     return status;
+}
+
+/* The balancing scale: the Rayleigh quotient sqrt(x'Kx / x'Mx) of one inverse-iteration
+ * step x = Q^-1 M 1 (close to the lowest modes, the ones sought), at least |sigma|. */
+static void balance(shift_invert *op, const cholmod_sparse *K)
+{
+    size_t n = op->n;
+    op->w0 = 1;
+    double *x = op->tmp, *y = op->rhs;
+    for (size_t i = 0; i < n; i++)
+        x[i] = 1;
+    sq_cea_spmm(op->M, x, 1, y);
+    if (umfpack_di_solve(UMFPACK_A, op->Q->p, op->Q->i, op->Q->x, x, y, op->numeric, NULL,
+                         NULL) != UMFPACK_OK)
+        return;
+    double xkx = 0, xmx = 0;
+    sq_cea_spmm(K, x, 1, y);
+    for (size_t i = 0; i < n; i++)
+        xkx += x[i] * y[i];
+    sq_cea_spmm(op->M, x, 1, y);
+    for (size_t i = 0; i < n; i++)
+        xmx += x[i] * y[i];
+    double w = sqrt(fabs(xkx) / xmx);
+    if (isfinite(w) && w > 0)
+        op->w0 = fmax(w, fabs(op->sigma));
 }
 
 /* Factorise Q; fills op. */
@@ -64,6 +93,7 @@ static sq_status setup(sq_ctx *ctx, sq_cea_system *sys, double mu, double sigma,
     memset(op, 0, sizeof *op);
     op->n = sys->n;
     op->sigma = sigma;
+    op->w0 = 1;
     op->M = sys->M;
     cholmod_sparse *S = sys->F ? add(sys->K, 1, sys->F, mu, cc) : add(sys->K, 1, NULL, 0, cc);
     cholmod_sparse *D = NULL;
@@ -100,6 +130,7 @@ static sq_status setup(sq_ctx *ctx, sq_cea_system *sys, double mu, double sigma,
                                                                    : SQ_ERR_LIBRARY,
                         "cea: UMFPACK failed to factorise the shifted matrix (status %d)",
                         status);
+    balance(op, sys->K);
     return SQ_OK;
 }
 
