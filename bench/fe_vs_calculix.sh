@@ -3,7 +3,10 @@
 # the thesis rotor (examples/thesis-rotor-fe.ini) with 20-node hexahedra at about 10k, 50k
 # and 200k DOF, 20 modes.  squeal exports the deck, then both are timed in the same run with
 # /usr/bin/time -v (wall time, peak memory) and the largest frequency difference is printed.
-# Usage: bench/fe_vs_calculix.sh [BUILD_DIR] [SIZES...]   (sizes: 10k 50k 200k; default all)
+# Usage: [REPEAT=N] bench/fe_vs_calculix.sh [BUILD_DIR] [SIZES...]
+#   (sizes: 10k 50k 200k; default all).  REPEAT=N (default 1) runs each solver N times,
+#   alternating, and keeps each one's fastest run (on a shared machine the best of a few
+#   is the least disturbed).
 # Run by hand, never in CI.  Both use $OMP_NUM_THREADS threads (default: all cores).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
@@ -38,9 +41,21 @@ for size in "${SIZES[@]}"; do
        --set "mesh.thickness_elements=$nz" --set mesh.order=2)
   "$SQUEAL" modes "$INI" --method fe "${SET[@]}" --count 1 --quiet --export-inp "$TMP/deck.inp"
   sed -i 's/^1$/20/' "$TMP/deck.inp" # the *FREQUENCY step's mode count
-  /usr/bin/time -v -o "$TMP/sq.time" "$SQUEAL" modes "$INI" --method fe "${SET[@]}" --count 20 \
-      --json > "$TMP/sq.json"
-  (cd "$TMP" && /usr/bin/time -v -o ccx.time ccx -i deck > ccx.log 2>&1)
+  echo "# $size: load average $(cut -d' ' -f1-3 /proc/loadavg) at $(date '+%F %T')"
+  best_sq='' best_ccx=''
+  for ((rep = 0; rep < ${REPEAT:-1}; rep++)); do
+    /usr/bin/time -v -o "$TMP/sq.try" "$SQUEAL" modes "$INI" --method fe "${SET[@]}" --count 20 \
+        --json > "$TMP/sq.json"
+    (cd "$TMP" && /usr/bin/time -v -o ccx.try ccx -i deck > ccx.log 2>&1)
+    t=$(secs "$(field 'Elapsed' "$TMP/sq.try")")
+    if [ -z "$best_sq" ] || awk -v a="$t" -v b="$best_sq" 'BEGIN { exit !(a < b) }'; then
+      best_sq=$t; cp "$TMP/sq.try" "$TMP/sq.time"
+    fi
+    t=$(secs "$(field 'Elapsed' "$TMP/ccx.try")")
+    if [ -z "$best_ccx" ] || awk -v a="$t" -v b="$best_ccx" 'BEGIN { exit !(a < b) }'; then
+      best_ccx=$t; cp "$TMP/ccx.try" "$TMP/ccx.time"
+    fi
+  done
   awk '/E I G E N V A L U E   O U T P U T/{on=1} /P A R T I C I P/{on=0} on && NF==5 && $1+0>0 {print $4}' \
       "$TMP/deck.dat" > "$TMP/ccx.f"
   python3 - "$TMP/sq.json" "$TMP/ccx.f" "$size" \
