@@ -7,6 +7,7 @@
 
 #include "cli.h"
 #include "squeal/sq_cea.h"
+#include "squeal/sq_fem.h"
 
 /* --mu START:STOP:COUNT */
 static int parse_mu(sq_cli *cli, sq_cea_options *opt)
@@ -97,7 +98,8 @@ static void print_table(const sq_cea_result *r)
     else
         printf("\ncritical_mu = %.8g (track %zu, %.2f Hz)\n", r->critical_mu, r->critical_track,
                r->critical_hz);
-    printf("time: real modes %.3f s, sweep %.3f s\n", r->time_basis_s, r->time_sweep_s);
+    printf("time: real modes %.3f s, sweep %.3f s (of which zoom %.3f s)\n", r->time_basis_s,
+           r->time_sweep_s, r->time_merge_s);
 }
 
 static cJSON *to_json(const sq_cea_result *r)
@@ -142,6 +144,7 @@ static cJSON *to_json(const sq_cea_result *r)
     cJSON *timing = cJSON_AddObjectToObject(doc, "time_s");
     cJSON_AddNumberToObject(timing, "real_modes", r->time_basis_s);
     cJSON_AddNumberToObject(timing, "sweep", r->time_sweep_s);
+    cJSON_AddNumberToObject(timing, "zoom", r->time_merge_s);
     cJSON *steps = cJSON_AddArrayToObject(doc, "steps");
     for (size_t k = 0; k < r->nsteps; k++) {
         const sq_cea_step *s = &r->steps[k];
@@ -177,6 +180,7 @@ static cJSON *to_json(const sq_cea_result *r)
 
 static int run(sq_cli *cli)
 {
+    sq_fem_use_huge_pages(); /* before the first CHOLMOD call: the real modes' factorisation */
     int code = sq_cli_load_config(cli, cli->args[0]);
     if (code)
         return code;

@@ -164,7 +164,8 @@ typedef struct {
                                   merges[0] is the first instability */
     sq_cea_merge *merges;
     double time_basis_s;       /* wall time of the real modal solve (reduced) */
-    double time_sweep_s;       /* wall time of the sweep and refinement */
+    double time_sweep_s;       /* wall time of the sweep and refinement (zoom included) */
+    double time_merge_s;       /* of which the zoom of the onsets */
 } sq_cea_result;
 
 /* Run the whole analysis: basis (reduced), the sweep, tracking and critical mu.
