@@ -51,6 +51,21 @@ static int parse_options(sq_cli *cli, sq_cea_options *opt)
     return 0;
 }
 
+/* "24 (6095.88 Hz, out_of_plane n = 8, s = 0)": one real mode of the basis. */
+static void print_basis_mode(const sq_cea_result *r, long j)
+{
+    printf("%ld (%.2f Hz", j + 1, r->basis_hz[j]);
+    if (r->basis_class) {
+        const int *c = r->basis_class + 3 * j;
+        printf(", %s", sq_fem_family_names[c[0]]);
+        if (c[1] >= 0)
+            printf(" n = %d", c[1]);
+        if (c[2] >= 0)
+            printf(", s = %d", c[2]);
+    }
+    printf(")");
+}
+
 static void print_table(const sq_cea_result *r)
 {
     printf("Complex eigenvalue analysis: %zu DOF, %s", r->n,
@@ -87,10 +102,13 @@ static void print_table(const sq_cea_result *r)
         if (m == 0)
             printf("\nmerging pairs (zoom of each onset, cea_merge.csv):\n");
         printf("  track %zu: mu = %.6g at %.1f Hz", g->track, g->critical_mu, g->critical_hz);
-        if (g->basis_mode[0] >= 0 && g->basis_mode[1] >= 0)
-            printf(": real modes %ld (%.2f Hz) and %ld (%.2f Hz) merge", g->basis_mode[0] + 1,
-                   r->basis_hz[g->basis_mode[0]], g->basis_mode[1] + 1,
-                   r->basis_hz[g->basis_mode[1]]);
+        if (g->basis_mode[0] >= 0 && g->basis_mode[1] >= 0) {
+            printf(": real modes ");
+            print_basis_mode(r, g->basis_mode[0]);
+            printf(" and ");
+            print_basis_mode(r, g->basis_mode[1]);
+            printf(" merge");
+        }
         printf("\n");
     }
     if (isnan(r->critical_mu))
@@ -120,6 +138,19 @@ static cJSON *to_json(const sq_cea_result *r)
             cJSON_AddBoolToObject(o, "unstable_at_start", r->tracks[t].unstable_at_start);
             cJSON_AddItemToArray(tracks, o);
         }
+    cJSON *basis = cJSON_AddArrayToObject(doc, "basis");
+    for (size_t j = 0; j < r->nbasis; j++) {
+        cJSON *o = cJSON_CreateObject();
+        cJSON_AddNumberToObject(o, "mode", (double)j + 1);
+        cJSON_AddNumberToObject(o, "frequency_hz", r->basis_hz[j]);
+        if (r->basis_class) {
+            const int *c = r->basis_class + 3 * j;
+            cJSON_AddStringToObject(o, "family", sq_fem_family_names[c[0]]);
+            cJSON_AddNumberToObject(o, "nodal_diameters", c[1]);
+            cJSON_AddNumberToObject(o, "nodal_circles", c[2]);
+        }
+        cJSON_AddItemToArray(basis, o);
+    }
     cJSON *merges = cJSON_AddArrayToObject(doc, "merges");
     for (size_t m = 0; m < r->nmerges; m++) {
         const sq_cea_merge *g = &r->merges[m];

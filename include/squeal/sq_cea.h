@@ -41,6 +41,8 @@ typedef struct {
     int *dof_of;           /* 3 x nnodes: equation of each node's x, y, z DOF, -1 when fixed;
                               NULL means equation = 3 node + component */
     unsigned char *body;   /* nnodes: 0 disc, 1 inner pad, 2 outer pad (NULL: unknown) */
+    void *disc_mesh;       /* disc-pad model: the disc's sq_fem_mesh (owned; its nodes are
+                              the first ones here), to classify the real modes; else NULL */
 } sq_cea_system;
 
 /* A zeroed system with CHOLMOD started (int interface). */
@@ -129,7 +131,8 @@ typedef struct {
 
 /* The zoom of one onset of instability: a fine sweep of the track that turns unstable and
  * its partner (the mode nearest its mirror image -sigma + i omega) over one sweep spacing
- * either side of the critical mu, so the merging pair can be seen.  Member 0 is the one
+ * either side of the critical mu (clipped to the range; the middle point is the critical mu
+ * itself), so the merging pair can be seen.  Member 0 is the one
  * with the larger real part where either is unstable, else the lower frequency. */
 typedef struct {
     size_t track;              /* the track that turns unstable */
@@ -152,6 +155,9 @@ typedef struct {
     size_t nbasis;             /* reduced: real modes in the basis */
     double *basis_hz;          /* their frequencies, Hz */
     double *basis_residual;    /* their residuals from the eigensolver */
+    int *basis_class;          /* disc-pad model: 3 per real mode, the disc's family
+                                  (sq_fem_family), nodal diameters and nodal circles
+                                  (sq_fem_classify on the disc nodes); NULL otherwise */
     double *basis;             /* n x nbasis, M-orthonormal (owned; for mode shapes) */
     size_t nsteps;
     sq_cea_step *steps;

@@ -9,6 +9,7 @@
 
 #include "cea_impl.h"
 #include "squeal/sq_eigen.h"
+#include "squeal/sq_fem.h"
 
 void sq_cea_spmm(const cholmod_sparse *A, const double *X, size_t k, double *Y)
 {
@@ -40,6 +41,33 @@ static void project(const cholmod_sparse *A, const double *Phi, size_t n, size_t
     sq_cea_spmm(A, Phi, N, work);
     cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, (int)N, (int)N, (int)n, 1.0, Phi,
                 (int)n, work, (int)n, 0.0, R, (int)N);
+}
+
+/* Family, nodal diameters and circles of each real mode from its disc part (fem's ring
+ * lattice classification): which disc modes the basis, and so a merging pair, is made of. */
+static sq_status classify(sq_ctx *ctx, const sq_cea_system *sys, sq_cea_result *r)
+{
+    const sq_fem_mesh *dm = sys->disc_mesh;
+    double *u = sq_calloc(ctx, 3 * dm->nnodes, sizeof *u);
+    r->basis_class = sq_calloc(ctx, 3 * r->nbasis, sizeof *r->basis_class);
+    if (!u || !r->basis_class) {
+        free(u);
+        return SQ_ERR_NOMEM;
+    }
+    for (size_t j = 0; j < r->nbasis; j++) {
+        const double *phi = r->basis + j * sys->n;
+        for (size_t k = 0; k < 3 * dm->nnodes; k++) {
+            int e = sys->dof_of ? sys->dof_of[k] : (int)k;
+            u[k] = e >= 0 ? phi[e] : 0;
+        }
+        sq_fem_mode m;
+        sq_fem_classify(dm, u, &m);
+        r->basis_class[3 * j] = (int)m.family;
+        r->basis_class[3 * j + 1] = m.nodal_diameters;
+        r->basis_class[3 * j + 2] = m.nodal_circles;
+    }
+    free(u);
+    return SQ_OK;
 }
 
 sq_status sq_cea_basis(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *opt,
@@ -98,6 +126,10 @@ sq_status sq_cea_basis(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *op
         r->basis_residual[i] = eig.residual ? eig.residual[i] : NAN;
     }
     sq_eigen_result_free(&eig);
+    if (sys->disc_mesh && classify(ctx, sys, r) != SQ_OK) {
+        free(work);
+        return SQ_ERR_NOMEM;
+    }
     const cholmod_sparse *mats[4] = {sys->K, sys->C, sys->F, sys->G};
     for (int m = 0; m < 4; m++)
         project(mats[m], r->basis, n, N, work, proj[m]);

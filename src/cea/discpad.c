@@ -597,6 +597,16 @@ sq_status sq_cea_discpad_build(sq_ctx *ctx, const sq_cea_discpad *m, sq_cea_syst
     }
     if (st == SQ_OK)
         st = sq_cea_system_check(ctx, sys);
+    if (st == SQ_OK) {
+        /* Keep the disc mesh: its ring lattice classifies the real modes. */
+        sys->disc_mesh = sq_calloc(ctx, 1, sizeof dm);
+        if (sys->disc_mesh) {
+            memcpy(sys->disc_mesh, &dm, sizeof dm);
+            memset(&dm, 0, sizeof dm);
+        } else {
+            st = SQ_ERR_NOMEM;
+        }
+    }
     coo_free(&b.K);
     coo_free(&b.M);
     coo_free(&b.C);

@@ -106,12 +106,17 @@ static sq_status follow(sq_ctx *ctx, sq_cea_solver *s, sq_cea_merge *m, int *fou
     double h = (o->mu_stop - o->mu_start) / (double)(o->mu_count - 1);
     double lo = fmax(o->mu_start, m->critical_mu - h);
     double hi = fmin(o->mu_stop, m->critical_mu + h);
-    size_t P = o->merge_points < 2 ? 2 : o->merge_points;
+    size_t P = o->merge_points < 3 ? 3 : o->merge_points;
     sq_status st = merge_alloc(ctx, m, P);
     double complex *ref = NULL;
     *found = 0;
     for (size_t q = P; st == SQ_OK && q-- > 0;) {
-        double mu = lo + (hi - lo) * (double)q / (double)(P - 1);
+        /* mu_c itself is the middle point, also where the window is clipped by the range
+         * (then the two halves have different spacings). */
+        size_t mid = P / 2;
+        double mu = q <= mid ? lo + (m->critical_mu - lo) * (double)q / (double)mid
+                             : m->critical_mu + (hi - m->critical_mu) * (double)(q - mid) /
+                                                    (double)(P - 1 - mid);
         sq_cea_step step;
         st = sq_cea_solve_at(ctx, s, mu, &step);
         if (st != SQ_OK)

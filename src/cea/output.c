@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cea_impl.h"
+#include "squeal/sq_fem.h"
 #include "squeal/sq_io.h"
 #include "squeal/sq_plot.h"
 
@@ -134,17 +135,27 @@ sq_status sq_cea_write_tables(sq_ctx *ctx, const char *dir, const sq_cea_result 
         st = write_merges(ctx, dir, r);
     if (st != SQ_OK || r->method != SQ_CEA_REDUCED)
         return st;
-    static const char *const basis_header[] = {"mode", "frequency_hz", "residual"};
-    d = sq_calloc(ctx, (r->nbasis ? r->nbasis : 1) * 3, sizeof *d);
+    static const char *const basis_header[] = {"mode", "frequency_hz", "residual",
+                                               "family", "nodal_diameters", "nodal_circles"};
+    size_t nc6 = r->basis_class ? 6 : 3;
+    d = sq_calloc(ctx, (r->nbasis ? r->nbasis : 1) * nc6, sizeof *d);
     if (!d)
         return SQ_ERR_NOMEM;
     for (size_t i = 0; i < r->nbasis; i++) {
-        d[3 * i] = (double)i + 1;
-        d[3 * i + 1] = r->basis_hz[i];
-        d[3 * i + 2] = r->basis_residual[i];
+        double *x = d + nc6 * i;
+        x[0] = (double)i + 1;
+        x[1] = r->basis_hz[i];
+        x[2] = r->basis_residual[i];
+        for (size_t c = 3; c < nc6; c++)
+            x[c] = r->basis_class[3 * i + c - 3];
     }
-    st = write_table(ctx, dir, "cea_basis.csv", basis_header, 3, r->nbasis, d,
-                     "real modes of the symmetric part of K with M (the reduction basis)");
+    st = write_table(ctx, dir, "cea_basis.csv", basis_header, nc6, r->nbasis, d,
+                     r->basis_class ? "real modes of the symmetric part of K with M (the "
+                                      "reduction basis); the disc's family 0 out of plane, 1 "
+                                      "in-plane radial, 2 in-plane tangential, 3 rigid; nodal "
+                                      "diameters and circles (-1: none)"
+                                    : "real modes of the symmetric part of K with M (the "
+                                      "reduction basis)");
     free(d);
     return st;
 }
@@ -242,10 +253,14 @@ static sq_status plot_merge(sq_ctx *ctx, const char *path, const sq_cea_result *
                 uy[nu++] = y[i][q];
             }
         }
-    char label[2][96], crit[64], title[200];
+    char label[2][128], crit[64], title[200];
     for (int i = 0; i < 2; i++) {
         long b = g->basis_mode[i];
-        if (b >= 0 && (size_t)b < r->nbasis)
+        if (b >= 0 && (size_t)b < r->nbasis && r->basis_class)
+            snprintf(label[i], sizeof label[i], "from real mode %ld (%.2f Hz, %s n = %d)", b + 1,
+                     r->basis_hz[b], sq_fem_family_names[r->basis_class[3 * b]],
+                     r->basis_class[3 * b + 1]);
+        else if (b >= 0 && (size_t)b < r->nbasis)
             snprintf(label[i], sizeof label[i], "from real mode %ld (%.2f Hz)", b + 1,
                      r->basis_hz[b]);
         else

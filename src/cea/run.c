@@ -37,6 +37,7 @@ void sq_cea_result_free(sq_cea_result *r)
     free(r->basis);
     free(r->basis_hz);
     free(r->basis_residual);
+    free(r->basis_class);
     for (size_t m = 0; m < r->nmerges; m++)
         sq_cea_merge_free(&r->merges[m]);
     free(r->merges);

@@ -83,6 +83,16 @@ for ex in thesis-rotor ansys-demo; do
   python3 -c "import sys; sys.exit(0 if abs($first / $crit - 1) < 1e-7 else 1)" || fail "$ex: first onset zoomed is the critical one ($first vs $crit)"
 done
 
+# Which real modes merge, classified on the disc (fem's ring-lattice classification): the
+# first onset of both rotors is a doublet, the sine and cosine modes of one nodal-diameter
+# count of the axisymmetric disc that the pads split (by 2.6e-6 and 1.2e-5): the two have the
+# same family and n, and frequencies within 1e-4.
+for ex in thesis-rotor ansys-demo; do
+  run cea "$EX/cea-$ex.ini" --json
+  [ "$(json_get '[(b["family"], b["nodal_diameters"]) for b in [d["basis"][i - 1] for i in d["merges"][0]["basis_modes"]]] == 2 * [(d["basis"][d["merges"][0]["basis_modes"][0] - 1]["family"], d["basis"][d["merges"][0]["basis_modes"][0] - 1]["nodal_diameters"])]')" = "True" ] || fail "$ex: first merging pair is one family and n"
+  [ "$(json_get 'abs(d["basis"][d["merges"][0]["basis_modes"][1] - 1]["frequency_hz"] / d["basis"][d["merges"][0]["basis_modes"][0] - 1]["frequency_hz"] - 1) < 1e-4')" = "True" ] || fail "$ex: first merging pair is a doublet"
+done
+
 # --json carries the zoom; merge_points = 0 turns it off (no merge plot)
 run cea "$EX/cea-2dof.ini" --json --mu 0:1:11
 [ "$(json_get 'len(d["merges"]), d["merges"][0]["basis_modes"], len(d["merges"][0]["points"])')" = "1 [1, 2] 41" ] || fail "2-DOF: one zoom of real modes 1 and 2, 41 points"
