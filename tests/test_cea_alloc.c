@@ -2,8 +2,8 @@
  * convention 5, CSparse Tcov style): each sq_calloc in turn is made to fail over the
  * [matrices] path (the two-DOF example examples/cea-2dof read from its Matrix Market files),
  * a 3-step friction sweep with tracking, critical-mu bisection and the zoom of the onset, and
- * the CSV tables; only SQ_OK or SQ_ERR_NOMEM may come back.  ctest also runs it under
- * valgrind (leaks fail). */
+ * the CSV tables (reduced and full space), and over the disc-pad model builder; only SQ_OK
+ * or SQ_ERR_NOMEM may come back.  ctest also runs it under valgrind (leaks fail). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -41,6 +41,34 @@ static sq_status analyse(sq_ctx *ctx, const char *text, const char *outdir, doub
         }
         sq_cea_result_free(&r);
     }
+    sq_cea_system_free(sys);
+    return st;
+}
+
+/* The disc-pad model builder (disc mesh and assembly, pad meshes, contact, supports, the
+ * system's geometry): a coarse linear-element rotor with two pads. */
+static sq_status build_discpad(sq_ctx *ctx, size_t *n)
+{
+    static const char text[] =
+        "[disc]\ninner_radius = 0.045\nouter_radius = 0.133\nthickness = 0.012\n"
+        "[material]\nyoungs_modulus = 1.2e11\npoisson_ratio = 0.211\ndensity = 7200\n"
+        "[mesh]\nradial_elements = 1\ncircumferential_elements = 8\n"
+        "thickness_elements = 1\norder = 1\n"
+        "[pad inner]\narc_deg = 45\nangle_deg = 22.5\ninner_radius = 0.045\n"
+        "[pad outer]\narc_deg = 45\nangle_deg = 22.5\ninner_radius = 0.045\n"
+        "[material lining]\nyoungs_modulus = 5e9\npoisson_ratio = 0.25\ndensity = 2500\n"
+        "[support]\ncaliper_damping = 10\n";
+    sq_config *cfg = NULL;
+    sq_status st = sq_config_parse_string(ctx, "discpad", text, &cfg);
+    if (st != SQ_OK)
+        return st;
+    sq_cea_system *sys = NULL;
+    double nominal;
+    st = sq_cea_config_system(ctx, cfg, &sys, &nominal);
+    if (st == SQ_OK)
+        st = sq_config_finish(ctx, cfg);
+    sq_config_free(cfg);
+    *n = sys ? sys->n : 0;
     sq_cea_system_free(sys);
     return st;
 }
@@ -109,6 +137,25 @@ int main(void)
             SQ_CHECK(remove(path) == 0, "table written by the successful run");
         }
     }
+    /* The disc-pad builder, each allocation failing in turn. */
+    int nomem = 0, ok = 0;
+    size_t n = 0;
+    for (long k = 0; k < 5000; k++) {
+        sq_ctx_fail_alloc_after(ctx, k);
+        sq_status st = build_discpad(ctx, &n);
+        SQ_CHECK(st == SQ_OK || st == SQ_ERR_NOMEM, "disc-pad: only success or out of memory");
+        if (st != SQ_OK && st != SQ_ERR_NOMEM)
+            fprintf(stderr, "k = %ld: status %d: %s\n", k, (int)st, sq_ctx_last_error(ctx));
+        nomem += st == SQ_ERR_NOMEM;
+        if (st != SQ_ERR_NOMEM) {
+            ok = st == SQ_OK;
+            break;
+        }
+    }
+    sq_ctx_fail_alloc_after(ctx, -1);
+    printf("disc-pad builder: %d allocation failures handled before success (%zu DOF)\n",
+           nomem, n);
+    SQ_CHECK(nomem > 10 && ok, "disc-pad builder: allocations failed and then succeeded");
     remove(outdir);
     sq_ctx_free(ctx);
     SQ_TEST_DONE();
