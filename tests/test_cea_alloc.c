@@ -73,6 +73,43 @@ static sq_status build_discpad(sq_ctx *ctx, size_t *n)
     return st;
 }
 
+/* One attempt of the code under test: its status. */
+typedef struct {
+    const char *text, *outdir; /* analyse */
+    double mu_c;
+    size_t nmerges, n;
+    int discpad;               /* 1: build_discpad instead */
+} attempt;
+
+static sq_status try_once(sq_ctx *ctx, attempt *a)
+{
+    return a->discpad ? build_discpad(ctx, &a->n)
+                      : analyse(ctx, a->text, a->outdir, &a->mu_c, &a->nmerges);
+}
+
+/* Fail the k-th sq_calloc, k = 0, 1, ..., until the attempt succeeds; the failures seen, or
+ * -1 when it never succeeded or returned anything but SQ_OK / SQ_ERR_NOMEM. */
+static int fail_each(sq_ctx *ctx, attempt *a, const char *what)
+{
+    int nomem = 0, ok = 0;
+    for (long k = 0; k < 5000; k++) {
+        sq_ctx_fail_alloc_after(ctx, k);
+        sq_status st = try_once(ctx, a);
+        SQ_CHECK(st == SQ_OK || st == SQ_ERR_NOMEM, "only success or out of memory");
+        if (st != SQ_OK && st != SQ_ERR_NOMEM)
+            fprintf(stderr, "%s: k = %ld: status %d: %s\n", what, k, (int)st,
+                    sq_ctx_last_error(ctx));
+        nomem += st == SQ_ERR_NOMEM;
+        if (st != SQ_ERR_NOMEM) {
+            ok = st == SQ_OK;
+            break;
+        }
+    }
+    sq_ctx_fail_alloc_after(ctx, -1);
+    printf("%s: %d allocation failures handled before success\n", what, nomem);
+    return ok ? nomem : -1;
+}
+
 int main(void)
 {
     /* The source tree: $SQ_SOURCE_DIR (ctest), else this file's own directory's parent
@@ -104,31 +141,13 @@ int main(void)
                  "[cea]\nmu_start = 0\nmu_stop = 1\nmu_count = 3\nmu_rtol = 1e-3\n"
                  "merge_points = 3\n%s",
                  src, src, src, methods[v]);
-        int nomem = 0, ok = 0;
-        double mu_c = NAN;
-        size_t nmerges = 0;
-        /* Fail the k-th sq_calloc, k = 0, 1, ..., until the whole analysis succeeds. */
-        for (long k = 0; k < 5000; k++) {
-            sq_ctx_fail_alloc_after(ctx, k);
-            sq_status st = analyse(ctx, text, outdir, &mu_c, &nmerges);
-            SQ_CHECK(st == SQ_OK || st == SQ_ERR_NOMEM, "only success or out of memory");
-            if (st != SQ_OK && st != SQ_ERR_NOMEM)
-                fprintf(stderr, "k = %ld: status %d: %s\n", k, (int)st, sq_ctx_last_error(ctx));
-            nomem += st == SQ_ERR_NOMEM;
-            if (st != SQ_ERR_NOMEM) {
-                ok = st == SQ_OK;
-                break;
-            }
-        }
-        sq_ctx_fail_alloc_after(ctx, -1);
-        printf("%s: %d allocation failures handled before success\n", v ? "full" : "reduced",
-               nomem);
-        SQ_CHECK(nomem > 20 && ok,
-                 "allocations failed (sweep and bisection reached) and then succeeded");
+        attempt at = {text, outdir, NAN, 0, 0, 0};
+        int nomem = fail_each(ctx, &at, v ? "full" : "reduced");
+        SQ_CHECK(nomem > 20, "allocations failed (sweep and bisection reached) and then succeeded");
         /* The surviving run still answers: mu_c = ((k11-k22)^2 + 4 k12 k21) / (4 k21 k3) =
          * 0.4 for the example's k11 = 4e6, k22 = 6e6, k12 = k21 = 1e6, k3 = 5e6 (issue 5). */
-        SQ_CHECK_REL(mu_c, 0.4, 1e-3, "two-DOF closed-form critical friction (bisection to 1e-3)");
-        SQ_CHECK(nmerges == 1, "the onset was zoomed (its allocations were failed too)");
+        SQ_CHECK_REL(at.mu_c, 0.4, 1e-3, "two-DOF closed-form critical friction (bisection to 1e-3)");
+        SQ_CHECK(at.nmerges == 1, "the onset was zoomed (its allocations were failed too)");
         const char *names[] = {"cea_modes.csv", "cea_steps.csv", "cea_critical.csv",
                                "cea_merge.csv", "cea_basis.csv"};
         for (size_t i = 0; i < (v ? 4u : 5u); i++) { /* no basis table for the full space */
@@ -138,24 +157,9 @@ int main(void)
         }
     }
     /* The disc-pad builder, each allocation failing in turn. */
-    int nomem = 0, ok = 0;
-    size_t n = 0;
-    for (long k = 0; k < 5000; k++) {
-        sq_ctx_fail_alloc_after(ctx, k);
-        sq_status st = build_discpad(ctx, &n);
-        SQ_CHECK(st == SQ_OK || st == SQ_ERR_NOMEM, "disc-pad: only success or out of memory");
-        if (st != SQ_OK && st != SQ_ERR_NOMEM)
-            fprintf(stderr, "k = %ld: status %d: %s\n", k, (int)st, sq_ctx_last_error(ctx));
-        nomem += st == SQ_ERR_NOMEM;
-        if (st != SQ_ERR_NOMEM) {
-            ok = st == SQ_OK;
-            break;
-        }
-    }
-    sq_ctx_fail_alloc_after(ctx, -1);
-    printf("disc-pad builder: %d allocation failures handled before success (%zu DOF)\n",
-           nomem, n);
-    SQ_CHECK(nomem > 10 && ok, "disc-pad builder: allocations failed and then succeeded");
+    attempt dp = {NULL, NULL, NAN, 0, 0, 1};
+    SQ_CHECK(fail_each(ctx, &dp, "disc-pad builder") > 10 && dp.n == 168,
+             "disc-pad builder: allocations failed, then it built the 168-DOF model");
     remove(outdir);
     sq_ctx_free(ctx);
     SQ_TEST_DONE();
