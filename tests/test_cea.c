@@ -155,6 +155,11 @@ static void two_dof(sq_ctx *ctx, double k12, double k21, sq_cea_method method)
         SQ_CHECK(r.ntracks == 2, "two tracks through the coalescence");
         /* Instability index = the positive sigma. */
         SQ_CHECK_REL(last->instability_index, creal(s), 1e-9, "instability index");
+        /* Before mu_c every mode is neutral: the index is exactly 0 (round-off sigma of
+         * neutral modes does not count). */
+        for (size_t k = 0; k < r.nsteps; k++)
+            if (r.steps[k].mu < mu_c * (1 - 1e-3))
+                SQ_CHECK(r.steps[k].instability_index == 0, "no instability index below mu_c");
         merge_closed_form(&r, m, k11, k22, k12, k21, k3);
     }
     sq_cea_result_free(&r);

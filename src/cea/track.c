@@ -97,9 +97,11 @@ sq_status sq_cea_step_finish(sq_ctx *ctx, sq_cea_step *s, const sq_cea_options *
     s->modes = modes;
     s->vectors = vec;
     s->count = c;
+    /* Sum over the modes flagged unstable, so round-off sigma of neutral modes (~1e-15 |s|)
+     * does not make a stable step look unstable. */
     s->instability_index = 0;
     for (size_t i = 0; i < c; i++)
-        if (modes[i].sigma > 0)
+        if (modes[i].unstable)
             s->instability_index += modes[i].sigma;
     return SQ_OK;
 }
