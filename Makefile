@@ -4,6 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DSQUEAL_WERROR=ON
 SQUEAL = $(BUILD)/squeal
+MAKEFLAGS += --no-print-directory
 
 .PHONY: run test build deps clean
 
