@@ -5,8 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli.h"
-#include "squeal/sq_dyn.h"
+#include "dyn_cli.h"
 #include "squeal/sq_io.h"
 #include "squeal/sq_plot.h"
 

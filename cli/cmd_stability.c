@@ -3,10 +3,7 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "cli.h"
-#include "squeal/sq_dyn.h"
-
-int sq_cli_dyn_load(sq_cli *cli, sq_dyn_model **model);
+#include "dyn_cli.h"
 
 static int report(sq_cli *cli, const sq_dyn_model *m, const sq_dyn_stability_result *r)
 {

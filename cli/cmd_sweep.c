@@ -5,12 +5,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli.h"
-#include "squeal/sq_dyn.h"
+#include "dyn_cli.h"
 #include "squeal/sq_io.h"
 #include "squeal/sq_plot.h"
-
-int sq_cli_dyn_load(sq_cli *cli, sq_dyn_model **model);
 
 static sq_status write_csv(sq_cli *cli, const sq_dyn_sweep_spec *spec, const sq_dyn_sweep_result *r)
 {

@@ -9,24 +9,9 @@
 #include <string.h>
 
 #include "sq_test.h"
+#include "dyn_test_model.h"
 #include "squeal/sq_config.h"
 #include "squeal/sq_dyn.h"
-
-static sq_dyn_model *model_from(sq_ctx *ctx, const char *text)
-{
-    sq_config *cfg = NULL;
-    sq_dyn_model *m = NULL;
-    if (sq_config_parse_string(ctx, "test.ini", text, &cfg) != SQ_OK)
-        return NULL;
-    sq_status s = sq_dyn_load(ctx, cfg, &m);
-    if (sq_config_finish(ctx, cfg) != SQ_OK || s != SQ_OK) {
-        fprintf(stderr, "model: %s\n", sq_ctx_last_error(ctx));
-        sq_dyn_model_free(m);
-        m = NULL;
-    }
-    sq_config_free(cfg);
-    return m;
-}
 
 static const char *belt_slope =
     "[dof x]\nmass = 2\n[spring k]\ndofs = x\nstiffness = 3\n[damper c]\ndofs = x\n"

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "sq_test.h"
+#include "dyn_test_model.h"
 #include "squeal/sq_config.h"
 #include "squeal/sq_dyn.h"
 
@@ -29,22 +30,6 @@ static const char *write_file(const char *name, const char *text, char *path, si
         fclose(f);
     }
     return path;
-}
-
-static sq_dyn_model *model_from(sq_ctx *ctx, const char *text)
-{
-    sq_config *cfg = NULL;
-    sq_dyn_model *m = NULL;
-    if (sq_config_parse_string(ctx, "test.ini", text, &cfg) != SQ_OK)
-        return NULL;
-    sq_status s = sq_dyn_load(ctx, cfg, &m);
-    if (sq_config_finish(ctx, cfg) != SQ_OK || s != SQ_OK) {
-        fprintf(stderr, "model: %s\n", sq_ctx_last_error(ctx));
-        sq_dyn_model_free(m);
-        m = NULL;
-    }
-    sq_config_free(cfg);
-    return m;
 }
 
 /* ---- table friction law = linear_slope where v_r >= 0 ---- */

@@ -1,0 +1,11 @@
+/* dyn_cli.h: what the lumped-model commands (simulate, stability, sweep) share. */
+#ifndef SQ_DYN_CLI_H
+#define SQ_DYN_CLI_H
+
+#include "cli.h"
+#include "squeal/sq_dyn.h"
+
+/* Load and validate the model of cli->args[0] (cli/cmd_simulate.c); returns an exit code. */
+int sq_cli_dyn_load(sq_cli *cli, sq_dyn_model **model);
+
+#endif
