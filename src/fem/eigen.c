@@ -7,7 +7,6 @@
 #include <string.h>
 
 #include <arpack.h>
-#include <cblas.h>
 
 #include "eigen_impl.h"
 
@@ -134,13 +133,10 @@ static sq_status factorise(sq_ctx *ctx, cholmod_sparse *S, int *perm, cholmod_co
     if (!L)
         return sq_error(ctx, cc->status == CHOLMOD_OUT_OF_MEMORY ? SQ_ERR_NOMEM : SQ_ERR_LIBRARY,
                         "eigen: CHOLMOD analyze failed (status %d)", cc->status);
-    /* BLAS threads pay off on large supernodes only: below some 2e9 flops (a few tenths of
-     * a second on one core) waking and spinning them costs more than they save. */
-    int blas_threads = openblas_get_num_threads();
-    if (cc->fl < 2e9)
-        openblas_set_num_threads(1);
+    sq_eigen_threads saved;
+    sq_eigen_threads_set(&saved, sq_eigen_threads_for(ctx, cc->fl));
     cholmod_factorize(S, L, cc);
-    openblas_set_num_threads(blas_threads);
+    sq_eigen_threads_restore(&saved);
     if (cc->status == CHOLMOD_NOT_POSDEF || L->minor < L->n) {
         /* An indefinite shift (sigma inside the spectrum): LDL' without pivoting works for
          * these matrices unless sigma hits an eigenvalue. */
@@ -450,11 +446,11 @@ sq_status sq_eigen_solve(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M, chol
             st = shifted_factor(ctx, Ku, Mu, want.sigma, cc, &L);
         if (st == SQ_OK)
             st = sq_progress(ctx, 0.3, "eigen");
-        /* One BLAS thread for the Lanczos phase: its triangular solves and vector updates
-         * are memory-bound level-2 calls, which idle threads only slow down (they spin
-         * between calls and take the core from the solve). */
-        int blas_threads = openblas_get_num_threads();
-        openblas_set_num_threads(1);
+        /* One thread for the Lanczos phase: its triangular solves and vector updates are
+         * memory-bound level-2 calls, which idle threads only slow down (they spin between
+         * calls and take the core from the solve). */
+        sq_eigen_threads saved;
+        sq_eigen_threads_set(&saved, 1);
         if (st == SQ_OK && !want.band) {
             st = arpack_run(ctx, Mu, L, cc, want.count, want.sigma, opt->tol,
                             opt->max_iterations, out);
@@ -482,7 +478,7 @@ sq_status sq_eigen_solve(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M, chol
                 out->converged = m;
             }
         }
-        openblas_set_num_threads(blas_threads);
+        sq_eigen_threads_restore(&saved);
         cholmod_free_factor(&L, cc);
         if (ko)
             cholmod_free_sparse(&Ku, cc);

@@ -29,6 +29,17 @@ int sq_eigen_shift_on_pattern(const cholmod_sparse *K, const cholmod_sparse *M, 
 sq_status sq_eigen_block_ordering(sq_ctx *ctx, const cholmod_sparse *A, cholmod_common *cc,
                                   int **perm);
 
+/* Thread counts of one solver phase (BLAS, and OpenMP inside CHOLMOD), saved to restore. */
+typedef struct {
+    int blas, omp, dynamic;
+} sq_eigen_threads;
+/* Threads worth using on a factorisation of `flops`: 1 for small ones, else the context's
+ * count (0: OpenBLAS's). */
+int sq_eigen_threads_for(sq_ctx *ctx, double flops);
+/* Use n BLAS threads and at most n OpenMP threads on this thread until restored. */
+void sq_eigen_threads_set(sq_eigen_threads *saved, int n);
+void sq_eigen_threads_restore(const sq_eigen_threads *saved);
+
 /* The value of A(i, j) convention: visit every stored entry of a symmetric matrix as
  * (i, j, v) in the upper triangle (i <= j), whatever its stype.  Returns 0 on a full
  * (stype 0) matrix's lower entries, which are skipped. */

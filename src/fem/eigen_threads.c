@@ -1,0 +1,40 @@
+/* eigen_threads.c: how many threads the factorisation and the Lanczos solves get.  BLAS
+ * (OpenBLAS) threads pay off on large supernodes only; CHOLMOD's own OpenMP loops (zeroing
+ * and scattering into each supernode, CHOLMOD 3 t_cholmod_super_numeric.c) ask for a
+ * compiled-in 4 threads whatever the machine, which on two cores costs a futex wake-up and a
+ * barrier per supernode.  With dynamic adjustment on, the OpenMP runtime caps a team at
+ * nthreads-var (OpenMP 4.5 sec. 2.5.1, Algorithm 2.1), both being per-task settings that are
+ * set here for the calling thread only and restored afterwards. */
+#include <cblas.h>
+#include <omp.h>
+
+#include "eigen_impl.h"
+
+/* Below some 2e9 flops (a few tenths of a second on one core) waking and spinning BLAS
+ * threads costs more than they save. */
+#define SQ_EIGEN_THREADED_FLOPS 2e9
+
+int sq_eigen_threads_for(sq_ctx *ctx, double flops)
+{
+    if (flops < SQ_EIGEN_THREADED_FLOPS)
+        return 1;
+    int n = sq_ctx_threads(ctx);
+    return n > 0 ? n : openblas_get_num_threads();
+}
+
+void sq_eigen_threads_set(sq_eigen_threads *saved, int n)
+{
+    saved->blas = openblas_get_num_threads();
+    saved->omp = omp_get_max_threads();
+    saved->dynamic = omp_get_dynamic();
+    openblas_set_num_threads(n);
+    omp_set_num_threads(n);
+    omp_set_dynamic(1);
+}
+
+void sq_eigen_threads_restore(const sq_eigen_threads *saved)
+{
+    openblas_set_num_threads(saved->blas);
+    omp_set_num_threads(saved->omp);
+    omp_set_dynamic(saved->dynamic);
+}
