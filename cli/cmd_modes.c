@@ -1,6 +1,9 @@
 /* cmd_modes.c: "squeal modes": natural modes of the rotor by the exact plate solution
  * (analytic), finite differences (fd) or finite elements (fe). */
 #include <math.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -136,6 +139,19 @@ static int run_analytic(sq_cli *cli)
     return code;
 }
 
+/* The FE solve allocates and frees blocks of several MB over and over (CHOLMOD's permuted
+ * transposes, K - sigma M, the factor): from the heap and kept there after free (glibc
+ * mallopt(3)), a block is faulted in once rather than mapped, faulted page by page and
+ * unmapped each time.  Up to glibc's 32 MB cap; bigger blocks are mapped as before.  The
+ * program owns its process, so this is the CLI's to set, not the library's. */
+static void keep_freed_memory(void)
+{
+#ifdef __GLIBC__
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
+}
+
 static int run(sq_cli *cli)
 {
     const char *method = sq_cli_opt(cli, "method");
@@ -145,8 +161,10 @@ static int run(sq_cli *cli)
     if (code)
         return code;
     /* method dispatch */
-    if (strcmp(method, "fe") == 0)
+    if (strcmp(method, "fe") == 0) {
+        keep_freed_memory();
         return sq_modes_run_fe(cli);
+    }
     if (strcmp(method, "fd") == 0)
         return sq_modes_run_fd(cli);
     if (strcmp(method, "analytic") == 0)

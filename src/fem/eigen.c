@@ -311,12 +311,16 @@ done:
     return st;
 }
 
-/* M-normalise each vector and compute its residual against the caller's K and M. */
+/* M-normalise each vector and compute its residual against the caller's K and M.  The
+ * products take the vectors a block at a time: CHOLMOD's sdmult reads the matrix once per
+ * four columns, not once per vector. */
+enum { FINISH_BLOCK = 8 };
 static sq_status finish_pairs(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M,
                               cholmod_common *cc, sq_eigen_result *out)
 {
     size_t n = out->n;
-    double *kx = sq_calloc(ctx, n, sizeof(double)), *mx = sq_calloc(ctx, n, sizeof(double));
+    double *kx = sq_calloc(ctx, n * FINISH_BLOCK, sizeof(double));
+    double *mx = sq_calloc(ctx, n * FINISH_BLOCK, sizeof(double));
     if (!kx || !mx) {
         free(kx);
         free(mx);
@@ -324,42 +328,44 @@ static sq_status finish_pairs(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M,
     }
     double knorm = cholmod_norm_sparse(K, 1, cc);
     double one[2] = {1, 0}, zero[2] = {0, 0};
-    for (size_t k = 0; k < out->count; k++) {
-        double *x = out->vectors + k * n;
-        cholmod_dense xv = dense_view(x, n), kv = dense_view(kx, n), mv = dense_view(mx, n);
+    for (size_t k0 = 0; k0 < out->count; k0 += FINISH_BLOCK) {
+        size_t nb = out->count - k0 < FINISH_BLOCK ? out->count - k0 : FINISH_BLOCK;
+        cholmod_dense xv = dense_view(out->vectors + k0 * n, n), mv = dense_view(mx, n);
+        cholmod_dense kv = dense_view(kx, n);
+        xv.ncol = mv.ncol = kv.ncol = nb;
+        xv.nzmax = mv.nzmax = kv.nzmax = n * nb;
         cholmod_sdmult(M, 0, one, zero, &xv, &mv, cc);
-        double xmx = 0;
-        for (size_t i = 0; i < n; i++)
-            xmx += x[i] * mx[i];
-        double s = xmx > 0 ? 1 / sqrt(xmx) : 1;
-        double big = 0;
-        size_t ibig = 0;
-        for (size_t i = 0; i < n; i++) {
-            x[i] *= s;
-            mx[i] *= s;
-            if (fabs(x[i]) > big) {
-                big = fabs(x[i]);
-                ibig = i;
-            }
-        }
-        /* A reproducible sign: the largest component positive. */
-        if (x[ibig] < 0)
-            for (size_t i = 0; i < n; i++) {
-                x[i] = -x[i];
-                mx[i] = -mx[i];
-            }
         cholmod_sdmult(K, 0, one, zero, &xv, &kv, cc);
-        double lam = out->omega2[k], rr = 0, kk = 0, xx = 0;
-        for (size_t i = 0; i < n; i++) {
-            double r = kx[i] - lam * mx[i];
-            rr += r * r;
-            kk += kx[i] * kx[i];
-            xx += x[i] * x[i];
+        for (size_t b = 0; b < nb; b++) {
+            size_t k = k0 + b;
+            double *x = out->vectors + k * n, *xm = mx + b * n, *xk = kx + b * n;
+            double xmx = 0;
+            for (size_t i = 0; i < n; i++)
+                xmx += x[i] * xm[i];
+            double s = xmx > 0 ? 1 / sqrt(xmx) : 1;
+            double big = 0;
+            size_t ibig = 0;
+            for (size_t i = 0; i < n; i++)
+                if (fabs(x[i]) > big) {
+                    big = fabs(x[i]);
+                    ibig = i;
+                }
+            /* A reproducible sign: the largest component positive. */
+            if (x[ibig] < 0)
+                s = -s;
+            double lam = out->omega2[k], rr = 0, kk = 0, xx = 0;
+            for (size_t i = 0; i < n; i++) {
+                x[i] *= s;
+                double xki = xk[i] * s, r = xki - lam * xm[i] * s;
+                rr += r * r;
+                kk += xki * xki;
+                xx += x[i] * x[i];
+            }
+            double den = sqrt(kk);
+            if (den < 1e-8 * knorm * sqrt(xx)) /* a zero-frequency pair */
+                den = knorm * sqrt(xx);
+            out->residual[k] = den > 0 ? sqrt(rr) / den : sqrt(rr);
         }
-        double den = sqrt(kk);
-        if (den < 1e-8 * knorm * sqrt(xx)) /* a zero-frequency pair */
-            den = knorm * sqrt(xx);
-        out->residual[k] = den > 0 ? sqrt(rr) / den : sqrt(rr);
     }
     free(kx);
     free(mx);
