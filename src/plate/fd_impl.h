@@ -32,6 +32,33 @@ typedef struct {
  * value when the step overflowed. */
 double sq_fd_cd_step(const sq_fd_model *m, const double *w, double *wold, const sq_fd_cd *k);
 
+/* Called by the thread that made columns [j0, j1) of ring iu of w^(s0 + level) (in `field`),
+ * at once: the caller adds that step's loads there and reads its probes and snapshots.  The
+ * values stay until the block ends.  Threads call it at once for disjoint columns. */
+typedef struct {
+    void (*ring)(void *user, size_t level, size_t iu, long j0, long j1, double *field);
+    void *user;
+} sq_fd_hook;
+
+/* Most steps one radial sweep of sq_fd_cd_block takes, and the bytes of both fields' rings
+ * it may keep in cache (a budget under the last-level cache of one core complex). */
+#define SQ_FD_MAX_LEVELS 32
+#define SQ_FD_CACHE_BUDGET ((size_t)8 << 20)
+/* Steps per sweep for this grid: 1 (the plain step) where both fields fit the budget. */
+size_t sq_fd_cd_levels(const sq_fd_model *m);
+/* `levels` steps (1 .. SQ_FD_MAX_LEVELS) from w = w^(s0), wold = w^(s0 - 1) in one sweep over
+ * the rings (temporal blocking); w^(s0 + L) ends in wold for odd L, in w for even L, as if each
+ * step had swapped the fields.  big[L - 1] = max |w^(s0 + L)|, or a non-finite value when that
+ * step overflowed.  Each node's arithmetic is the plain step's, so the fields are equal. */
+void sq_fd_cd_block(const sq_fd_model *m, double *w, double *wold, const sq_fd_cd *cd,
+                    size_t levels, const sq_fd_hook *hook, double *big);
+
+/* sq_fd_respond with at most `levels` steps per sweep of the explicit scheme: 0 chooses
+ * (sq_fd_cd_levels), 1 steps one at a time (sq_fd_cd_step); the tests compare them. */
+sq_status sq_fd_respond_levels(sq_ctx *ctx, const sq_fd_model *model,
+                               const sq_fd_problem *problem, double omega_max, size_t levels,
+                               sq_fd_response *out);
+
 /* Sparse LU of alpha I + beta A (UMFPACK), for the static and the Newmark solves. */
 typedef struct sq_fd_lu sq_fd_lu;
 sq_status sq_fd_lu_create(sq_ctx *ctx, const sq_fd_model *model, double alpha, double beta,

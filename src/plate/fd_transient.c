@@ -3,8 +3,12 @@
  * average acceleration (beta = 1/4, gamma = 1/2, unconditionally stable); Hughes, The Finite
  * Element Method, 1987, sec. 9.1-9.3. */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#if defined(__linux__)
+#include <sys/mman.h> /* madvise */
+#endif
 
 #include "fd_impl.h"
 
@@ -112,73 +116,158 @@ void sq_fd_response_free(sq_fd_response *r)
     memset(r, 0, sizeof *r);
 }
 
-/* What is recorded along the way. */
+/* What is recorded along the way: probe samples every `stride` steps, snapshots every
+ * `snap_every`, each at index step / stride (step / snap_every) while there is room. */
 typedef struct {
     const sq_fd_model *m;
     const sq_fd_problem *p;
     sq_fd_response *out;
-    size_t stride, sample, snap_every, snap;
+    size_t stride, snap_every;
 } recorder;
+
+static int is_sample(const recorder *rc, size_t step)
+{
+    return step % rc->stride == 0 && step / rc->stride < rc->out->nsamples;
+}
+
+static int is_snap(const recorder *rc, size_t step)
+{
+    return step % rc->snap_every == 0 && step / rc->snap_every < rc->out->nsnap;
+}
+
+static void record_time(recorder *rc, size_t step, double t)
+{
+    if (is_sample(rc, step))
+        rc->out->time[step / rc->stride] = t;
+    if (is_snap(rc, step))
+        rc->out->snap_time[step / rc->snap_every] = t;
+}
+
+/* Columns [j0, j1) of ring iu of w at `step`: the probes there, and the snapshot's part (the
+ * held rings of a snapshot stay as allocated, zero). */
+static void record_ring(const recorder *rc, size_t step, size_t iu, long j0, long j1,
+                        const double *w)
+{
+    const sq_fd_model *m = rc->m;
+    sq_fd_response *o = rc->out;
+    size_t nt = m->nt, lo = iu * nt + (size_t)j0, hi = iu * nt + (size_t)j1;
+    if (is_sample(rc, step))
+        for (size_t k = 0; k < o->nprobes; k++) {
+            long u = rc->p->probes[k].unknown; /* a held node's samples stay zero */
+            if (u >= 0 && (size_t)u >= lo && (size_t)u < hi)
+                o->probe[k * o->nsamples + step / rc->stride] = w[u];
+        }
+    if (is_snap(rc, step))
+        memcpy(o->snap + step / rc->snap_every * m->nr * nt + m->i0 * nt + lo, w + lo,
+               (size_t)(j1 - j0) * sizeof *w);
+}
 
 static void record(recorder *rc, size_t step, double t, const double *w)
 {
-    sq_fd_response *o = rc->out;
-    if (step % rc->stride == 0 && rc->sample < o->nsamples) {
-        o->time[rc->sample] = t;
-        for (size_t k = 0; k < o->nprobes; k++) {
-            long u = rc->p->probes[k].unknown;
-            o->probe[k * o->nsamples + rc->sample] = u >= 0 ? w[u] : 0.0;
-        }
-        rc->sample++;
+    record_time(rc, step, t);
+    for (size_t iu = 0; iu < rc->m->nu; iu++)
+        record_ring(rc, step, iu, 0, (long)rc->m->nt, w);
+}
+
+/* The steps s0 + 1 .. s0 + levels of the explicit scheme: each load's increment
+ * k p / (1 + a) at its node (inc[L - 1][l]), added where the step makes the node, then the
+ * record. */
+typedef struct {
+    recorder *rc;
+    size_t s0;
+    const double *inc;
+} cd_block;
+
+static void cd_ring_done(void *user, size_t level, size_t iu, long j0, long j1, double *w)
+{
+    cd_block *cb = user;
+    const sq_fd_problem *p = cb->rc->p;
+    size_t nt = cb->rc->m->nt, lo = iu * nt + (size_t)j0, hi = iu * nt + (size_t)j1;
+    for (size_t l = 0; l < p->nloads; l++) {
+        long u = p->loads[l].unknown;
+        if (u >= 0 && (size_t)u >= lo && (size_t)u < hi)
+            w[u] += cb->inc[(level - 1) * p->nloads + l];
     }
-    if (o->nsnap && step % rc->snap_every == 0 && rc->snap < o->nsnap) {
-        o->snap_time[rc->snap] = t;
-        sq_fd_expand(rc->m, w, o->snap + rc->snap * rc->m->nr * rc->m->nt);
-        rc->snap++;
-    }
+    record_ring(cb->rc, cb->s0 + level, iu, j0, j1, w);
+}
+
+/* Whether one of the steps (from, to] reports progress (every steps / 100 + 1). */
+static int reports(size_t from, size_t to, size_t steps)
+{
+    size_t every = steps / 100 + 1;
+    return to / every > from / every;
 }
 
 static sq_status run_cd(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_problem *p, double dt,
-                        size_t steps, recorder *rc, double *buf)
+                        size_t steps, size_t levels, recorder *rc, double *buf)
 {
-    size_t n = m->n;
-    double *w = buf, *wo = buf + n, *pr = buf + 2 * n;
+    size_t n = m->n, nl = p->nloads;
+    double *w = buf, *wo = buf + n; /* zero as allocated */
     double rho = m->mass, a = p->transient.damping * dt / (2 * rho), k = dt * dt / rho;
     const sq_fd_cd coef = {1 - a, k * m->rigidity, 1 / (1 + a)};
-    /* start from rest: w^-1 = dt^2 / 2 * p(0) / rho h */
-    sq_fd_problem_pressure(m, p, 0.0, pr);
-    for (size_t q = 0; q < n; q++) {
-        w[q] = 0;
-        wo[q] = 0.5 * k * pr[q];
+    /* start from rest: w^-1 = dt^2 / 2 * p(0) / rho h, p summed over the loads at a node */
+    for (size_t l = 0; l < nl; l++) {
+        long u = p->loads[l].unknown;
+        if (u >= 0)
+            wo[u] += sq_fd_load_force(&p->loads[l], 0.0) / m->area[(size_t)u / m->nt];
+    }
+    for (size_t l = 0; l < nl; l++) {
+        long u = p->loads[l].unknown, first = u >= 0;
+        for (size_t e = 0; e < l && first; e++)
+            first = p->loads[e].unknown != u;
+        if (first)
+            wo[u] = 0.5 * k * wo[u];
     }
     record(rc, 0, 0.0, w);
-    double big = 0;
-    for (size_t s = 0; s < steps; s++) {
-        double t = (double)s * dt;
-        double mx = sq_fd_cd_step(m, w, wo, &coef);
-        for (size_t l = 0; l < p->nloads; l++) {
-            long u = p->loads[l].unknown;
-            if (u >= 0)
-                wo[u] += k * sq_fd_load_force(&p->loads[l], t) /
-                         m->area[(size_t)u / m->nt] / (1 + a);
+    if (levels == 0)
+        levels = sq_fd_cd_levels(m);
+    if (levels > SQ_FD_MAX_LEVELS)
+        levels = SQ_FD_MAX_LEVELS;
+    double *inc = sq_calloc(ctx, levels * (nl ? nl : 1), sizeof *inc);
+    if (!inc)
+        return SQ_ERR_NOMEM;
+    cd_block cb = {rc, 0, inc};
+    const sq_fd_hook hook = {cd_ring_done, &cb};
+    double big = 0, mx[SQ_FD_MAX_LEVELS];
+    sq_status st = SQ_OK;
+    for (size_t s = 0; s < steps && st == SQ_OK;) {
+        size_t nb = steps - s < levels ? steps - s : levels;
+        cb.s0 = s;
+        for (size_t L = 0; L < nb; L++) {
+            double t = (double)(s + L) * dt; /* step s + L + 1 takes the force at its start */
+            for (size_t l = 0; l < nl; l++) {
+                long u = p->loads[l].unknown;
+                inc[L * nl + l] = u < 0 ? 0 : k * sq_fd_load_force(&p->loads[l], t) /
+                                                  m->area[(size_t)u / m->nt] / (1 + a);
+            }
+            record_time(rc, s + L + 1, t + dt);
         }
-        double *tmp = w;
-        w = wo;
-        wo = tmp;
-        big = fmax(big, mx);
-        if (!isfinite(mx))
-            return sq_error(ctx, SQ_ERR_UNSTABLE,
-                            "fd: central difference overflowed at t = %g s (step %zu)", t + dt,
-                            s + 1);
-        record(rc, s + 1, t + dt, w);
-        if ((s + 1) % (steps / 100 + 1) == 0) {
-            sq_status st = sq_progress(ctx, (double)(s + 1) / (double)steps, "fd transient");
-            if (st != SQ_OK)
-                return st;
+        if (levels == 1) { /* the plain step over every ring, then its loads and record */
+            mx[0] = sq_fd_cd_step(m, w, wo, &coef);
+            for (size_t iu = 0; iu < m->nu; iu++)
+                cd_ring_done(&cb, 1, iu, 0, (long)m->nt, wo);
+        } else {
+            sq_fd_cd_block(m, w, wo, &coef, nb, &hook, mx);
         }
+        if (nb % 2) {
+            double *tmp = w;
+            w = wo;
+            wo = tmp;
+        }
+        for (size_t L = 0; L < nb && st == SQ_OK; L++) {
+            big = fmax(big, mx[L]);
+            if (!isfinite(mx[L]))
+                st = sq_error(ctx, SQ_ERR_UNSTABLE,
+                              "fd: central difference overflowed at t = %g s (step %zu)",
+                              (double)(s + L) * dt + dt, s + L + 1);
+        }
+        if (st == SQ_OK && reports(s, s + nb, steps))
+            st = sq_progress(ctx, (double)(s + nb) / (double)steps, "fd transient");
+        s += nb;
     }
+    free(inc);
     rc->out->max_abs = big;
-    return SQ_OK;
+    return st;
 }
 
 static sq_status run_newmark(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_problem *p,
@@ -228,8 +317,24 @@ static sq_status run_newmark(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_prob
     return st;
 }
 
-sq_status sq_fd_respond(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_problem *p,
-                        double omega_max, sq_fd_response *out)
+/* The fields of the explicit scheme are streamed every step: on Linux, ask for huge pages
+ * (2 MB) for them, which saves the first touch of each 4 kB page (a fault, costly in a virtual
+ * machine).  Only advice: nothing changes where it is refused. */
+static void advise_huge(void *p, size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    const uintptr_t huge = (uintptr_t)2 << 20;
+    uintptr_t lo = ((uintptr_t)p + huge - 1) & ~(huge - 1), hi = ((uintptr_t)p + bytes) & ~(huge - 1);
+    if (hi > lo)
+        (void)madvise((void *)lo, hi - lo, MADV_HUGEPAGE);
+#else
+    (void)p;
+    (void)bytes;
+#endif
+}
+
+sq_status sq_fd_respond_levels(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_problem *p,
+                               double omega_max, size_t levels, sq_fd_response *out)
 {
     memset(out, 0, sizeof *out);
     sq_status st = SQ_OK;
@@ -243,7 +348,8 @@ sq_status sq_fd_respond(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_problem *
     out->dt = dt;
     out->steps = steps;
     size_t maxs = p->transient.max_samples ? p->transient.max_samples : 200000;
-    recorder rc = {m, p, out, steps / maxs + 1, 0, 1, 0};
+    recorder rc = {m, p, out, steps / maxs + 1, 1};
+    /* every sample step 0, stride, .. <= steps and every snapshot is recorded */
     out->nsamples = steps / rc.stride + 1;
     out->nprobes = p->nprobes;
     out->nsnap = p->transient.snapshots;
@@ -254,23 +360,28 @@ sq_status sq_fd_respond(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_problem *
     if (rc.snap_every == 0)
         rc.snap_every = 1;
     size_t field = m->nr * m->nt;
+    int explicit = p->transient.method == SQ_FD_CENTRAL_DIFFERENCE;
+    size_t fields = explicit ? 2 : 5; /* w, w-; Newmark: w, v, a, rhs, A w */
     out->time = sq_calloc(ctx, out->nsamples, sizeof(double));
     out->probe = sq_calloc(ctx, out->nsamples * (out->nprobes ? out->nprobes : 1), sizeof(double));
     out->snap_time = sq_calloc(ctx, out->nsnap ? out->nsnap : 1, sizeof(double));
     out->snap = sq_calloc(ctx, (out->nsnap ? out->nsnap : 1) * field, sizeof(double));
-    double *buf = sq_calloc(ctx, 5 * m->n, sizeof(double));
-    if (!out->time || !out->probe || !out->snap_time || !out->snap || !buf)
+    double *buf = sq_calloc(ctx, fields * m->n, sizeof(double));
+    if (!out->time || !out->probe || !out->snap_time || !out->snap || !buf) {
         st = SQ_ERR_NOMEM;
-    else if (p->transient.method == SQ_FD_CENTRAL_DIFFERENCE)
-        st = run_cd(ctx, m, p, dt, steps, &rc, buf);
-    else
-        st = run_newmark(ctx, m, p, dt, steps, &rc, buf);
-    free(buf);
-    if (st == SQ_OK) {
-        out->nsamples = rc.sample;
-        out->nsnap = rc.snap;
     } else {
-        sq_fd_response_free(out);
+        advise_huge(buf, fields * m->n * sizeof(double));
+        st = explicit ? run_cd(ctx, m, p, dt, steps, levels, &rc, buf)
+                      : run_newmark(ctx, m, p, dt, steps, &rc, buf);
     }
+    free(buf);
+    if (st != SQ_OK)
+        sq_fd_response_free(out);
     return st;
+}
+
+sq_status sq_fd_respond(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_problem *p,
+                        double omega_max, sq_fd_response *out)
+{
+    return sq_fd_respond_levels(ctx, m, p, omega_max, 0, out);
 }
