@@ -6,6 +6,7 @@
 #endif
 #include <stdint.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include <SuiteSparse_config.h>
 #ifdef __linux__
@@ -14,11 +15,13 @@
 
 #include "fem_impl.h"
 
+enum { HUGE_MIN = 4 << 20, HUGE_ALIGN = 2 << 20 };
+
 /* Advise the whole pages inside [p, p + n) (the block itself is malloc's, as always). */
 static void *advise(void *p, size_t n)
 {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-    if (p && n >= ((size_t)4 << 20)) {
+    if (p && n >= HUGE_MIN) {
         uintptr_t page = 4096, lo = ((uintptr_t)p + page - 1) & ~(page - 1);
         uintptr_t hi = ((uintptr_t)p + n) & ~(page - 1);
         if (hi > lo)
@@ -28,10 +31,24 @@ static void *advise(void *p, size_t n)
     return p;
 }
 
-static void *hp_malloc(size_t n) { return advise(malloc(n), n); }
+/* Large blocks start on a huge-page boundary: a block of n bytes then holds floor(n / 2 MB)
+ * huge pages, where malloc's page-aligned start leaves the first and last 2 MB partly
+ * outside and every block of 4-6 MB with one huge page at most. */
+static void *hp_malloc(size_t n)
+{
+    void *p = NULL;
+    if (n < HUGE_MIN)
+        return malloc(n);
+    return posix_memalign(&p, HUGE_ALIGN, n) == 0 ? advise(p, n) : NULL;
+}
 static void *hp_calloc(size_t n, size_t size)
 {
-    return advise(calloc(n, size), n * size); /* calloc checked n * size */
+    if (size != 0 && n > SIZE_MAX / size)
+        return NULL;
+    if (n * size < HUGE_MIN)
+        return calloc(n, size);
+    void *p = hp_malloc(n * size);
+    return p ? memset(p, 0, n * size) : NULL;
 }
 static void *hp_realloc(void *p, size_t n) { return advise(realloc(p, n), n); }
 
