@@ -56,6 +56,9 @@ void sq_dyn_sweep_free(sq_dyn_sweep_result *r)
     free(r);
 }
 
+/* Points a thread takes at a time (a point costs tens of microseconds). */
+#define DYN_SWEEP_CHUNK 16
+
 static double axis_value(const sq_dyn_axis *ax, size_t i)
 {
     return ax->count == 1 ? ax->start
@@ -193,7 +196,7 @@ sq_status sq_dyn_sweep(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_sweep_sp
         sq_dyn_sweep_free(r);
         return st;
     }
-    const size_t np = r->npoint;
+    const size_t np = r->npoint, nchunk = (np + DYN_SWEEP_CHUNK - 1) / DYN_SWEEP_CHUNK;
     size_t done = 0, failed = 0;
     int cancel = 0, nomem = 0;
     int threads = sq_ctx_threads(ctx);
@@ -210,25 +213,33 @@ sq_status sq_dyn_sweep(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_sweep_sp
 #pragma omp atomic write
             nomem = 1;
         }
+        /* points in chunks: one thread writes a chunk's stretch of the result arrays, and
+         * the shared counters are touched once a chunk, so the threads do not bounce cache
+         * lines between them at every point */
 #pragma omp for schedule(dynamic, 1)
-        for (size_t p = 0; p < np; p++) {
+        for (size_t chunk = 0; chunk < nchunk; chunk++) {
             int stop;
 #pragma omp atomic read
             stop = cancel;
             if (stop || !f[0])
                 continue;
-            *f[0] = r->value0[p / r->n1];
-            if (f[1])
-                *f[1] = r->value1[p % r->n1];
-            if (eval_point(tctx, mc, spec, r, p, &failed) == SQ_ERR_NOMEM) {
+            const size_t p1 = (chunk + 1) * DYN_SWEEP_CHUNK < np ? (chunk + 1) * DYN_SWEEP_CHUNK : np;
+            size_t p = chunk * DYN_SWEEP_CHUNK;
+            for (; p < p1; p++) {
+                *f[0] = r->value0[p / r->n1];
+                if (f[1])
+                    *f[1] = r->value1[p % r->n1];
+                if (eval_point(tctx, mc, spec, r, p, &failed) == SQ_ERR_NOMEM) {
 #pragma omp atomic write
-                nomem = 1;
+                    nomem = 1;
 #pragma omp atomic write
-                cancel = 1;
+                    cancel = 1;
+                    break;
+                }
             }
             size_t now;
 #pragma omp atomic capture
-            now = ++done;
+            now = done += p - chunk * DYN_SWEEP_CHUNK;
             if (omp_get_thread_num() == 0 &&
                 sq_progress(ctx, (double)now / (double)np, "sweep") != SQ_OK) {
 #pragma omp atomic write
