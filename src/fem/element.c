@@ -87,8 +87,11 @@ void sq_fem_rule_init(int nn, sq_fem_rule *r)
 }
 
 /* Upper triangle of C = sum_g x_g x_g' (C[p * n + q], p <= q) for rows x_g = X + g ld of
- * length n: the symmetric rank-ng update, vectorised along the rows. */
-static void gram_upper(const double *X, int ld, int ng, int n, double *C)
+ * length n: the symmetric rank-ng update, vectorised along the rows.  Most of an element's
+ * time: a clone for AVX2 + FMA (4 doubles a step instead of SSE2's 2), picked at load time,
+ * takes a third off the 20-node element; other CPUs run the default build. */
+__attribute__((target_clones("arch=x86-64-v3", "default"))) static void
+gram_upper(const double *X, int ld, int ng, int n, double *C)
 {
     memset(C, 0, sizeof(double) * (size_t)(n * n));
     for (int g = 0; g < ng; g++) {
