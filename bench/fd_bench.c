@@ -1,12 +1,15 @@
 /* fd_bench.c: node updates per second of the explicit FD plate scheme (sq_fd_respond, central
  * difference) against the memory-bandwidth bound measured by a copy loop in the same run.
  * A node update streams w^n and w^(n-1) in and w^(n+1) out: 24 bytes at best, so the bound
- * is (copy bandwidth in bytes/s) / 24.  Build and run: bench/fd_bench.sh.
+ * is (copy bandwidth in bytes/s) / 24.  Build and run: bench/fd_bench.sh.  That is the bound
+ * of a scheme that streams both fields every step; on grids beyond the cache the library
+ * takes several steps per sweep (temporal blocking, docs/theory-fd.md), which moves fewer
+ * bytes per update, so a ratio below 1 is possible there.
  *
  * The machine is shared, so every rate is given two ways: by the wall clock (the whole run,
- * and its fastest stretch between two progress reports, as the copy loop takes its best of
- * 10) and by the CPU time the process was given (process CPU seconds / threads), which other
- * jobs on the cores do not inflate. */
+ * and its fastest stretch between two progress reports, which a block of steps shares, as the
+ * copy loop takes its best of 10) and by the CPU time the process was given (process CPU
+ * seconds / threads), which other jobs on the cores do not inflate. */
 #include <math.h>
 #include <omp.h>
 #include <stdio.h>
@@ -26,7 +29,7 @@ static double cpu_seconds(void)
 /* Wall-clock time of each progress report of sq_fd_respond. */
 typedef struct {
     double last, last_fraction, best; /* best: least seconds per step over one stretch */
-    size_t steps;
+    size_t steps, best_steps;         /* steps in that stretch (a report may cover several) */
 } chunks;
 
 static sq_status on_progress(double fraction, const char *stage, void *user)
@@ -34,8 +37,10 @@ static sq_status on_progress(double fraction, const char *stage, void *user)
     (void)stage;
     chunks *c = user;
     double now = omp_get_wtime(), n = (fraction - c->last_fraction) * (double)c->steps;
-    if (n >= 1 && (c->best == 0 || (now - c->last) / n < c->best))
+    if (n >= 1 && (c->best == 0 || (now - c->last) / n < c->best)) {
         c->best = (now - c->last) / n;
+        c->best_steps = (size_t)lround(n);
+    }
     c->last = now;
     c->last_fraction = fraction;
     return SQ_OK;
@@ -102,7 +107,7 @@ int main(int argc, char **argv)
     pb.transient.duration = (double)steps * pb.transient.time_step;
     l.width = 20 * pb.transient.time_step;
     sq_fd_response r;
-    chunks ch = {0, 0, 0, steps};
+    chunks ch = {0, 0, 0, steps, 0};
     sq_ctx_set_progress(ctx, on_progress, &ch);
     double c0 = cpu_seconds(), t0 = omp_get_wtime();
     ch.last = t0;
@@ -119,7 +124,7 @@ int main(int argc, char **argv)
     printf("grid %zu x %zu (%zu unknowns, %.1f MB per field), %zu steps, %d threads\n", nr, nt,
            m->n, (double)m->n * 8 / 1e6, r.steps, omp_get_max_threads());
     printf("explicit scheme, wall: %.3g node updates/s over the run (%.3f s), %.3g in its "
-           "fastest stretch of %zu steps\n", upd, t, best, steps / 100 + 1);
+           "fastest stretch of %zu steps\n", upd, t, best, ch.best_steps);
     printf("explicit scheme, CPU time: %.3g node updates/s (%.3f CPU s per thread)\n", upd_cpu,
            cpu);
     printf("copy loop: %.3g bytes/s best of 10 by wall, %.3g by CPU time -> bounds %.3g and "
