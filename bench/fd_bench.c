@@ -78,6 +78,7 @@ int main(int argc, char **argv)
     size_t nr = argc > 1 ? (size_t)atol(argv[1]) : 101;
     size_t nt = argc > 2 ? (size_t)atol(argv[2]) : 8192;
     size_t steps = argc > 3 ? (size_t)atol(argv[3]) : 400;
+    size_t snapshots = argc > 4 ? (size_t)atol(argv[4]) : 0; /* fields kept, as respond does */
     sq_ctx *ctx = sq_ctx_create();
     sq_disc d = {0.045, 0.133, 0.012, SQ_EDGE_CLAMPED, SQ_EDGE_FREE, {1.2e11, 0.211, 7200}};
     sq_fd_grid g = {nr, nt};
@@ -98,7 +99,7 @@ int main(int argc, char **argv)
     pb.nloads = 1;
     pb.probes = &p;
     pb.nprobes = 1;
-    pb.transient.snapshots = 0;
+    pb.transient.snapshots = snapshots;
     /* the stability limit needs every Fourier block; a rough omega (any stable step will
      * do for timing) comes from the finest spacing: omega ~ sqrt(D/rho h) (2/h)^2 * 2 */
     double h = m->dr < m->r[0] * m->dtheta ? m->dr : m->r[0] * m->dtheta;

@@ -1,6 +1,6 @@
 #!/bin/sh
 # fd_bench.sh: build bench/fd_bench.c against the static library of a build directory and run it.
-#   bench/fd_bench.sh [BUILD_DIR] [radial_nodes circumferential_nodes steps]
+#   bench/fd_bench.sh [BUILD_DIR] [radial_nodes circumferential_nodes steps [snapshots]]
 # FD_BENCH_CFLAGS="-O3 -march=native" recompiles the FD sources (src/plate/fd_*.c) with those
 # flags for this benchmark only (their objects then replace the library's); unset, the bench
 # times the library exactly as built (the project's default -O2).

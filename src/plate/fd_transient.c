@@ -317,9 +317,9 @@ static sq_status run_newmark(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_prob
     return st;
 }
 
-/* The fields of the explicit scheme are streamed every step: on Linux, ask for huge pages
- * (2 MB) for them, which saves the first touch of each 4 kB page (a fault, costly in a virtual
- * machine).  Only advice: nothing changes where it is refused. */
+/* The fields are streamed every step, the snapshots written once each: on Linux, ask for huge
+ * pages (2 MB) for them, which saves the first touch of each 4 kB page (a fault, costly in a
+ * virtual machine).  Only advice: nothing changes where it is refused. */
 static void advise_huge(void *p, size_t bytes)
 {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
@@ -371,6 +371,7 @@ sq_status sq_fd_respond_levels(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_pr
         st = SQ_ERR_NOMEM;
     } else {
         advise_huge(buf, fields * m->n * sizeof(double));
+        advise_huge(out->snap, out->nsnap * field * sizeof(double));
         st = explicit ? run_cd(ctx, m, p, dt, steps, levels, &rc, buf)
                       : run_newmark(ctx, m, p, dt, steps, &rc, buf);
     }
