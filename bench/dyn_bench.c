@@ -1,7 +1,9 @@
 /* dyn_bench.c: fixed-step RK4 on the thesis's four-dof model (with transverse ground
- * springs) three ways: squeal's generic file-declared model, GSL odeiv2's rk4 stepper on a
- * hand-written right-hand side, and a plain hand-written RK4 loop; then a 100 x 100
- * stability sweep on 1 and 2 threads.  Usage: dyn_bench MODEL.ini [steps] [rounds] */
+ * springs) four ways: squeal's file-declared model as it runs by default (compiled by the
+ * model compiler, docs/theory-dyn.md) and with compile = off (the generic evaluation), GSL
+ * odeiv2's rk4 stepper on a hand-written right-hand side, and a plain hand-written RK4 loop;
+ * then a 100 x 100 stability sweep on 1 and 2 threads.
+ * Usage: dyn_bench MODEL.ini [steps] [rounds] */
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
 #include <math.h>
@@ -111,23 +113,29 @@ int main(int argc, char **argv)
 
     /* The three integrations alternate over several rounds and the best time of each is
      * kept: on a shared machine the best round is the one least disturbed by other jobs. */
-    double best[3] = {INFINITY, INFINITY, INFINITY}, cpu[3] = {INFINITY, INFINITY, INFINITY};
+    double best[4] = {INFINITY, INFINITY, INFINITY, INFINITY};
+    double cpu[4] = {INFINITY, INFINITY, INFINITY, INFINITY};
     double x[4], v[4], yg[8], y[8];
     gsl_odeiv2_system sys = {gsl_rhs, NULL, 8, &p};
     gsl_odeiv2_step *st = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk4, 8);
     for (int round = 0; round < rounds; round++) {
-        /* squeal */
-        for (int i = 0; i < 4; i++) {
-            x[i] = y0[i];
-            v[i] = 0;
+        /* squeal: the model compiled (as the file says: compile = auto), then generic
+         * (compile = off); the first round's compiled run includes the one build */
+        for (int off = 1; off >= 0; off--) {
+            for (int i = 0; i < 4; i++) {
+                x[i] = y0[i];
+                v[i] = 0;
+            }
+            m->compile_off = off;
+            double t0 = now(), c0 = cpu_now();
+            if (sq_dyn_rk4_run(ctx, m, x, v, h, steps) != SQ_OK) {
+                fprintf(stderr, "%s\n", sq_ctx_last_error(ctx));
+                return 1;
+            }
+            best[off ? 3 : 0] = fmin(best[off ? 3 : 0], now() - t0);
+            cpu[off ? 3 : 0] = fmin(cpu[off ? 3 : 0], cpu_now() - c0);
         }
-        double t0 = now(), c0 = cpu_now();
-        if (sq_dyn_rk4_run(ctx, m, x, v, h, steps) != SQ_OK) {
-            fprintf(stderr, "%s\n", sq_ctx_last_error(ctx));
-            return 1;
-        }
-        best[0] = fmin(best[0], now() - t0);
-        cpu[0] = fmin(cpu[0], cpu_now() - c0);
+        double t0, c0;
 
         /* GSL odeiv2 rk4 stepper */
         double err[8], t = 0;
@@ -172,11 +180,15 @@ int main(int argc, char **argv)
     }
     printf("RK4, %zu steps of %g s (%g s simulated), best of %d rounds; load average %s",
            steps, h, steps * h, rounds, load);
-    printf("  squeal generic model  %10.3e steps/s (CPU time: %10.3e)\n", steps / ts, steps / cpu[0]);
+    printf("  squeal, model compiled %9.3e steps/s (CPU time: %10.3e)\n", steps / ts, steps / cpu[0]);
+    printf("  squeal, compile = off %10.3e steps/s (CPU time: %10.3e)\n", steps / best[3],
+           steps / cpu[3]);
     printf("  GSL odeiv2 rk4        %10.3e steps/s (CPU time: %10.3e)\n", steps / tg, steps / cpu[1]);
     printf("  plain C loop          %10.3e steps/s (CPU time: %10.3e)\n", steps / tp, steps / cpu[2]);
     printf("  squeal / GSL = %.2f   squeal / plain = %.2f   (CPU time: %.2f, %.2f)\n", tg / ts,
            tp / ts, cpu[1] / cpu[0], cpu[2] / cpu[0]);
+    printf("  compile = off: / GSL = %.2f   / plain = %.2f   (CPU time: %.2f, %.2f)\n",
+           tg / best[3], tp / best[3], cpu[1] / cpu[3], cpu[2] / cpu[3]);
     printf("  final state: |squeal - GSL| = %.2e m, |GSL - plain| = %.2e m\n", dg, dp);
 
     /* 100 x 100 stability sweep */

@@ -1,6 +1,8 @@
 # Unit tests: tests/test_<module>[_<topic>].c links module <module> and its dependencies
 # (plus modules named in the test's "// modules: a b" first-line comment).
 # Exit code 77 means skipped (a reference or shared data file is absent).
+# Models the tests compile (src/dyn/compile.c) go to a cache in the build tree, not ~/.cache.
+set(SQ_TEST_MODEL_CACHE ${CMAKE_CURRENT_BINARY_DIR}/model-cache)
 file(GLOB SQ_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
 foreach(src ${SQ_UNIT_TESTS})
   get_filename_component(name ${src} NAME_WE)
@@ -16,7 +18,7 @@ foreach(src ${SQ_UNIT_TESTS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77
-    ENVIRONMENT "SQ_SOURCE_DIR=${PROJECT_SOURCE_DIR};SQ_SHARED_DIR=${PROJECT_SOURCE_DIR}/../shared;OMP_NUM_THREADS=2")
+    ENVIRONMENT "SQ_SOURCE_DIR=${PROJECT_SOURCE_DIR};SQ_SHARED_DIR=${PROJECT_SOURCE_DIR}/../shared;OMP_NUM_THREADS=2;SQUEAL_CACHE_DIR=${SQ_TEST_MODEL_CACHE}")
 endforeach()
 
 # Command-line answer tests: tests/cli/<name>.sh run the built squeal.
@@ -25,7 +27,7 @@ foreach(src ${SQ_CLI_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_test(NAME cli_${name} COMMAND bash ${src})
   set_tests_properties(cli_${name} PROPERTIES SKIP_RETURN_CODE 77
-    ENVIRONMENT "SQUEAL=$<TARGET_FILE:squeal_cli>;SQ_SOURCE_DIR=${PROJECT_SOURCE_DIR};SQ_SHARED_DIR=${PROJECT_SOURCE_DIR}/../shared;SQ_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/cli-tmp/${name};OMP_NUM_THREADS=2")
+    ENVIRONMENT "SQUEAL=$<TARGET_FILE:squeal_cli>;SQ_SOURCE_DIR=${PROJECT_SOURCE_DIR};SQ_SHARED_DIR=${PROJECT_SOURCE_DIR}/../shared;SQ_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/cli-tmp/${name};OMP_NUM_THREADS=2;SQUEAL_CACHE_DIR=${SQ_TEST_MODEL_CACHE}")
 endforeach()
 
 # Failing-allocator tests (test_*_alloc) also run under valgrind, which fails on any leak.

@@ -90,6 +90,8 @@ typedef struct {
     double settle_fraction;/* fraction of duration analysed as the long-time part (0, 1) */
     int *classify;         /* ndof flags: dofs used for classification and spectrum */
     int *phase;            /* ndof flags: dofs drawn as phase portraits */
+    int compile_off;       /* compile = off: rk4 evaluates the model generically instead of
+                            * compiling its sliding equations with the system C compiler */
 } sq_dyn_model;
 
 /* Read and validate a model from the configuration.  Every problem is recorded in

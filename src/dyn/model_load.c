@@ -377,6 +377,7 @@ static void read_initial(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model *
 }
 
 static const char *const method_names[] = {"adaptive", "rk4", NULL};
+static const char *const compile_names[] = {"auto", "off", NULL};
 
 static void read_simulate(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model *m)
 {
@@ -387,6 +388,7 @@ static void read_simulate(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model 
     int method = 0;
     sq_config_choice(cfg, "simulate", "method", &method, 0, 0, method_names);
     m->method = (sq_dyn_method)method;
+    sq_config_choice(cfg, "simulate", "compile", &m->compile_off, 0, 0, compile_names);
     sq_config_real(cfg, "simulate", "time_step", &m->time_step, SQ_POSITIVE_OR(0.01, "s"));
     sq_real_spec tol = {0, 1e-8, 0, 1e-2, 1, 0, ""};
     sq_config_real(cfg, "simulate", "rtol", &m->rtol, tol);

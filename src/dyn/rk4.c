@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "dyn_impl.h"
+#include "dyn_compile.h"
 
 /* One classical RK4 step (Hairer et al., Table 1.2) from y = [x, v] at t, with the first
  * stage's accelerations A1 = a(t, y) given in w.  The displacement slopes of the stages
@@ -86,18 +86,69 @@ static int all_slipping(const dyn_sys *S, const unsigned char *mode)
     return 1;
 }
 
+static int blown_up(const double *y, int ny)
+{
+    double big = 0;
+    for (int i = 0; i < ny; i++)
+        big = fmax(big, fabs(y[i]));
+    return !(big < DYN_BLOWUP);
+}
+
+/* Steps k.. of an all-slip stretch by the compiled model (compile.c): returns the step at
+ * which a contact must change mode, nsteps, or (with *blowup set) the number of steps
+ * after which the state left DYN_BLOWUP.  A recorded run goes one step at a time, checked
+ * and recorded as rk4_steps does; w (nc) takes the slip directions. */
+static size_t compiled_steps(dyn_sys *S, const dyn_compiled *K, double *y, double h, size_t k,
+                             size_t nsteps, sq_dyn_result *r, const unsigned char *mode,
+                             const signed char *dir, double *w, int *blowup)
+{
+    const int ny = 2 * (S->n + 1);
+    for (int i = 0; i < S->nc; i++)
+        w[i] = dir[i];
+    if (!r) {
+        size_t end = (size_t)K->fn(K->src.p, y, h, (long)k, (long)nsteps, w);
+        *blowup = end > k && blown_up(y, ny);
+        return end;
+    }
+    while (k < nsteps) {
+        const double t = (double)k * h;
+        if ((size_t)K->fn(K->src.p, y, h, (long)k, (long)k + 1, w) == k)
+            return k;
+        if (blown_up(y, ny)) {
+            *blowup = 1;
+            return k + 1;
+        }
+        dyn_record(S, r, ++k, t + h, y, mode);
+    }
+    return k;
+}
+
 /* The stepping loop for a model of n dofs.  Always inline with a constant n from
  * rk4_loop's dispatch, so each small model size gets its own unrolled copy; while every
  * contact slips (the common case, and all of steady sliding) the stages skip the stick
  * and separation branches. */
 DYN_INLINE sq_status rk4_steps(sq_ctx *ctx, dyn_sys *S, double *y, double h, size_t nsteps,
                                sq_dyn_result *r, unsigned char *mode, signed char *dir,
-                               double *w, const int n)
+                               double *w, const dyn_compiled *K, const int n)
 {
     const int ny = 2 * (n + 1);
     double *A1 = w, *a = w + 11 * (n + 1); /* after rk4_step's stages */
     int fail = 0, slipping = all_slipping(S, mode);
     for (size_t k = 0; k < nsteps; k++) {
+        if (slipping && K->fn) {
+            int blowup = 0;
+            k = compiled_steps(S, K, y, h, k, nsteps, r, mode, dir, w + 12 * (n + 1), &blowup);
+            if (blowup) {
+                if (!r)
+                    return sq_error(ctx, SQ_ERR_UNSTABLE, "the state left %g at t = %g s",
+                                    DYN_BLOWUP, (double)k * h);
+                r->nt = k;
+                r->stopped = 1;
+                return SQ_OK;
+            }
+            if (k >= nsteps)
+                break;
+        }
         const double t = (double)k * h;
         int bad = slipping ? dyn_accel_n(S, t, y, mode, dir, A1, n, 1)
                            : dyn_accel_n(S, t, y, mode, dir, A1, n, 0);
@@ -134,10 +185,13 @@ DYN_INLINE sq_status rk4_steps(sq_ctx *ctx, dyn_sys *S, double *y, double h, siz
 }
 
 static sq_status rk4_loop(sq_ctx *ctx, dyn_sys *S, double *y, double h, size_t nsteps,
-                          sq_dyn_result *r)
+                          sq_dyn_result *r, int compile)
 {
+    dyn_compiled K;
+    dyn_compile(ctx, S, compile, &K);
     const int n1 = S->n + 1;
-    double *w = sq_calloc(ctx, (size_t)n1 * 12 + 1, sizeof *w); /* see rk4_step */
+    /* rk4_step's stages, then the slip directions of compiled_steps */
+    double *w = sq_calloc(ctx, (size_t)n1 * 12 + (size_t)S->nc + 1, sizeof *w);
     unsigned char *mode = sq_calloc(ctx, (size_t)S->nc + 1, 1);
     signed char *dir = sq_calloc(ctx, (size_t)S->nc + 1, 1);
     sq_status st = SQ_ERR_NOMEM;
@@ -147,18 +201,19 @@ static sq_status rk4_loop(sq_ctx *ctx, dyn_sys *S, double *y, double h, size_t n
             dyn_record(S, r, 0, 0, y, mode);
         /* constant n for the small models this module is for; any other size runs the
          * same code with n read at run time */
-#define DYN_RK4_CASE(N) case N: st = rk4_steps(ctx, S, y, h, nsteps, r, mode, dir, w, N); break;
+#define DYN_RK4_CASE(N) case N: st = rk4_steps(ctx, S, y, h, nsteps, r, mode, dir, w, &K, N); break;
         switch (S->n) { /* up to DYN_NFIXED */
             DYN_RK4_CASE(1) DYN_RK4_CASE(2) DYN_RK4_CASE(3) DYN_RK4_CASE(4)
             DYN_RK4_CASE(5) DYN_RK4_CASE(6) DYN_RK4_CASE(7) DYN_RK4_CASE(8)
         default:
-            st = rk4_steps(ctx, S, y, h, nsteps, r, mode, dir, w, S->n);
+            st = rk4_steps(ctx, S, y, h, nsteps, r, mode, dir, w, &K, S->n);
         }
 #undef DYN_RK4_CASE
     }
     free(w);
     free(mode);
     free(dir);
+    dyn_compiled_clear(&K);
     return st;
 }
 
@@ -170,7 +225,7 @@ sq_status dyn_run_rk4(sq_ctx *ctx, dyn_sys *S, const sq_dyn_model *m, sq_dyn_res
         return SQ_ERR_NOMEM;
     memcpy(y, m->x0, m->ndof * sizeof *y);
     memcpy(y + n1, m->v0, m->ndof * sizeof *y);
-    sq_status st = rk4_loop(ctx, S, y, m->time_step, r->nt - 1, r);
+    sq_status st = rk4_loop(ctx, S, y, m->time_step, r->nt - 1, r, !m->compile_off);
     r->steps = r->nt - 1;
     free(y);
     return st;
@@ -191,7 +246,7 @@ sq_status sq_dyn_rk4_run(sq_ctx *ctx, const sq_dyn_model *m, double *x, double *
     }
     memcpy(y, x, m->ndof * sizeof *y);
     memcpy(y + n1, v, m->ndof * sizeof *y);
-    st = rk4_loop(ctx, &S, y, h, nsteps, NULL);
+    st = rk4_loop(ctx, &S, y, h, nsteps, NULL, !m->compile_off);
     memcpy(x, y, m->ndof * sizeof *y);
     memcpy(v, y + n1, m->ndof * sizeof *y);
     free(y);
