@@ -3,7 +3,7 @@
  * (sq_fd_respond_levels with levels = 1, itself checked physically in
  * test_plate_fd_response.c): probes, snapshots, largest |w| and the overflow report agree to a
  * few ulps of the largest deflection for every edge, thread count and steps per sweep,
- * whether or not it divides the number of steps. */
+ * whether or not it divides the number of steps; progress rises and a cancel stops both. */
 #include <float.h>
 #include <omp.h>
 
@@ -88,15 +88,24 @@ static sq_fd_model *make(sq_ctx *ctx, sq_edge inner, sq_edge outer, size_t nr, s
     return m;
 }
 
+/* The model and the problem of setup() with steps of dt_factor * 2 / omega_max. */
+static sq_fd_model *make_case(sq_ctx *ctx, sq_edge inner, sq_edge outer, size_t nr, size_t nt,
+                              size_t steps, double dt_factor, double *om, case_problem *c)
+{
+    sq_fd_model *m = make(ctx, inner, outer, nr, nt, om);
+    if (m)
+        setup(m, c, steps, dt_factor * 2 / *om);
+    return m;
+}
+
 static void grid_case(sq_ctx *ctx, sq_edge inner, sq_edge outer, size_t nr, size_t nt,
                       size_t steps)
 {
     double om;
-    sq_fd_model *m = make(ctx, inner, outer, nr, nt, &om);
+    case_problem c;
+    sq_fd_model *m = make_case(ctx, inner, outer, nr, nt, steps, 0.9, &om, &c);
     if (!m)
         return;
-    case_problem c;
-    setup(m, &c, steps, 0.9 * 2 / om);
     sq_fd_response ref;
     omp_set_num_threads(1);
     SQ_CHECK_STATUS(sq_fd_respond_levels(ctx, m, &c.p, om, 1, &ref), SQ_OK, ctx);
@@ -127,11 +136,10 @@ static void grid_case(sq_ctx *ctx, sq_edge inner, sq_edge outer, size_t nr, size
 static void overflow(sq_ctx *ctx)
 {
     double om;
-    sq_fd_model *m = make(ctx, SQ_EDGE_CLAMPED, SQ_EDGE_FREE, 9, 16, &om);
+    case_problem c;
+    sq_fd_model *m = make_case(ctx, SQ_EDGE_CLAMPED, SQ_EDGE_FREE, 9, 16, 3000, 1.5, &om, &c);
     if (!m)
         return;
-    case_problem c;
-    setup(m, &c, 3000, 1.5 * 2 / om);
     char want[256] = "";
     const size_t levels[] = {1, 4, 7, 32};
     for (size_t k = 0; k < sizeof levels / sizeof *levels; k++) {
@@ -147,6 +155,47 @@ static void overflow(sq_ctx *ctx)
     sq_fd_free(m);
 }
 
+/* Progress: rising fractions up to the end; a callback that answers an error stops the run. */
+typedef struct {
+    double last;
+    int calls, rising, stop;
+} progress_log;
+
+static sq_status on_progress(double fraction, const char *stage, void *user)
+{
+    (void)stage;
+    progress_log *pl = user;
+    pl->rising &= fraction > pl->last && fraction <= 1;
+    pl->last = fraction;
+    pl->calls++;
+    return pl->stop && fraction >= 0.5 ? SQ_ERR_INPUT : SQ_OK;
+}
+
+static void progress(sq_ctx *ctx)
+{
+    double om;
+    case_problem c;
+    sq_fd_model *m = make_case(ctx, SQ_EDGE_CLAMPED, SQ_EDGE_FREE, 41, 1024, 250, 0.9, &om, &c);
+    if (!m)
+        return;
+    const size_t levels[] = {1, 7};
+    for (size_t k = 0; k < 2; k++)
+        for (int stop = 0; stop < 2; stop++) {
+            progress_log pl = {0, 0, 1, stop};
+            sq_ctx_set_progress(ctx, on_progress, &pl);
+            sq_fd_response r;
+            sq_status st = sq_fd_respond_levels(ctx, m, &c.p, om, levels[k], &r);
+            SQ_CHECK(st == (stop ? SQ_ERR_INPUT : SQ_OK), "a cancel stops the run, else it runs");
+            SQ_CHECK(pl.rising && pl.calls >= 2, "progress rises");
+            /* the last report: within a block of the cancel, or of the end */
+            SQ_CHECK(stop ? pl.last < 0.6 : pl.last > 0.97, "stops soon after a cancel");
+            if (st == SQ_OK)
+                sq_fd_response_free(&r);
+        }
+    sq_ctx_set_progress(ctx, NULL, NULL);
+    sq_fd_free(m);
+}
+
 int main(void)
 {
     sq_ctx *ctx = sq_ctx_create();
@@ -158,6 +207,7 @@ int main(void)
     grid_case(ctx, SQ_EDGE_FREE, SQ_EDGE_SIMPLY_SUPPORTED, 23, 2000, 26);
     grid_case(ctx, SQ_EDGE_CLAMPED, SQ_EDGE_CLAMPED, 8, 6000, 19);
     overflow(ctx);
+    progress(ctx);
     printf("blocked vs plain: largest difference %.3g of the largest deflection\n", worst);
     /* a grid beyond the cache budget is blocked */
     sq_fd_model *m = make(ctx, SQ_EDGE_CLAMPED, SQ_EDGE_FREE, 401, 16384, NULL);
