@@ -182,9 +182,12 @@ void dyn_compile(sq_ctx *ctx, const dyn_sys *S, int enabled, dyn_compiled *out)
     const char *cc = getenv("SQUEAL_CC");
     if (!cc || !*cc)
         cc = "cc";
-    if (!enabled || !strcmp(cc, "none") || !dyn_compilable(S) || unavailable)
+    if (!enabled || !strcmp(cc, "none") || !dyn_compilable(S))
         return;
-    if (dyn_emit(S, &out->src) != 0) {
+    pthread_mutex_lock(&kernels_lock);
+    const int off = unavailable;
+    pthread_mutex_unlock(&kernels_lock);
+    if (off || dyn_emit(S, &out->src) != 0) {
         dyn_source_clear(&out->src);
         return;
     }

@@ -1,9 +1,13 @@
 /* stability.c: linear stability of steady sliding: the equilibrium of the sliding equations
- * (Newton with minimum-norm LAPACK least squares), their Jacobian there (central
- * differences, exact for the linear part up to rounding), and its eigenvalues (LAPACK dgeev).
- * Lyapunov's indirect method; see docs/theory-dyn.md. */
+ * (Newton with minimum-norm least squares by the SVD, Golub & Van Loan, Matrix Computations,
+ * 4th ed., sec. 5.5), their Jacobian there (central differences, exact for the linear part
+ * up to rounding), and its eigenvalues (LAPACK dgeev).  Lyapunov's indirect method; see
+ * docs/theory-dyn.md. */
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_linalg.h>
 #include <lapacke.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,6 +36,39 @@ static int cmp_eig(const void *pa, const void *pb)
 static int slide(dyn_sys *S, const double *y, unsigned char *mode, signed char *dir, double *a)
 {
     return dyn_accel(S, 0, y, mode, dir, a);
+}
+
+static void gsl_quiet(void)
+{
+    gsl_set_error_handler_off(); /* the library reports errors; GSL must not abort */
+}
+
+/* Minimum-norm least-squares solution of the n x n system J x = b (J row-major, destroyed;
+ * b replaced by x), singular values below 1e-12 of the largest taken as zero (LAPACK
+ * dgelsd's rcond).  GSL's SVD (with its own reference BLAS) rather than dgelsd: dgelsd's
+ * dgemm takes OpenBLAS's global buffer lock, which two sweep threads then contend for.
+ * V (n x n), s, work and x (n each) are scratch.  0, or -1 when the SVD failed. */
+static int min_norm_solve(int n, double *J, double *b, double *V, double *s, double *work,
+                          double *x)
+{
+    static pthread_once_t once = PTHREAD_ONCE_INIT;
+    pthread_once(&once, gsl_quiet);
+    gsl_matrix_view U = gsl_matrix_view_array(J, (size_t)n, (size_t)n);
+    gsl_matrix_view Vm = gsl_matrix_view_array(V, (size_t)n, (size_t)n);
+    gsl_vector_view sv = gsl_vector_view_array(s, (size_t)n),
+                    wv = gsl_vector_view_array(work, (size_t)n),
+                    bv = gsl_vector_view_array(b, (size_t)n),
+                    xv = gsl_vector_view_array(x, (size_t)n);
+    if (gsl_linalg_SV_decomp(&U.matrix, &Vm.matrix, &sv.vector, &wv.vector) != GSL_SUCCESS)
+        return -1;
+    for (int i = 1; i < n; i++) /* s is sorted, largest first */
+        if (s[i] <= 1e-12 * s[0])
+            s[i] = 0;
+    if (gsl_linalg_SV_solve(&U.matrix, &Vm.matrix, &sv.vector, &bv.vector, &xv.vector) !=
+        GSL_SUCCESS)
+        return -1;
+    memcpy(b, x, (size_t)n * sizeof *b);
+    return 0;
 }
 
 sq_status sq_dyn_stability(sq_ctx *ctx, const sq_dyn_model *m, sq_dyn_stability_result **out)
@@ -106,9 +143,9 @@ sq_status sq_dyn_stability(sq_ctx *ctx, const sq_dyn_model *m, sq_dyn_stability_
         }
         for (int i = 0; i < n; i++)
             rhs[i] = -a[i];
-        lapack_int rank = 0;
-        if (LAPACKE_dgelsd(LAPACK_ROW_MAJOR, n, n, 1, J, n, rhs, 1, sv, 1e-12, &rank) != 0) {
-            st = sq_error(ctx, SQ_ERR_LIBRARY, "LAPACK dgelsd failed in the equilibrium solve");
+        /* the eigenvalue arrays are free until the Newton iteration ends */
+        if (min_norm_solve(n, J, rhs, A, wr, wi, sv) != 0) {
+            st = sq_error(ctx, SQ_ERR_LIBRARY, "the SVD failed in the equilibrium solve");
             goto fail;
         }
         double step = 0;
