@@ -131,11 +131,10 @@ int sq_modes_run_fe(sq_cli *cli)
     if (sq_cli_opt_long(cli, "count", 1, 100000, &count) < 0 ||
         sq_cli_opt_real(cli, "fmax", 1e-6, 1e12, &fmax) < 0)
         return 2;
-    opt.count = (size_t)count;
-    if (sq_cli_opt(cli, "fmax") && !sq_cli_opt(cli, "count"))
-        opt.fmax_hz = fmax;
-    else if (sq_cli_opt(cli, "fmax"))
-        return sq_cli_usage_error(cli, "--count and --fmax: give one of them");
+    /* as for the other methods: --fmax alone is every mode up to it, with --count the
+     * lowest N of those */
+    opt.count = sq_cli_opt(cli, "fmax") && !sq_cli_opt(cli, "count") ? 0 : (size_t)count;
+    opt.fmax_hz = sq_cli_opt(cli, "fmax") ? fmax : 0;
     sq_fem_use_huge_pages(); /* before the first CHOLMOD call of this process */
     sq_fem_mesh mesh;
     sq_status s = sq_fem_mesh_build(cli->ctx, &model, &mesh);

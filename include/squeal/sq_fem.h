@@ -130,7 +130,8 @@ typedef struct {
 } sq_fem_modes;
 
 typedef struct {
-    size_t count;            /* elastic modes wanted (default 20); ignored when fmax_hz > 0 */
+    size_t count;            /* elastic modes wanted (default 20); with fmax_hz > 0 the lowest
+                              * `count` are kept when they lie in the band, 0 = all of the band */
     double fmin_hz, fmax_hz; /* band of elastic modes when fmax_hz > 0, Hz */
     double tol;              /* ARPACK tolerance (default 1e-12) */
 } sq_fem_options;

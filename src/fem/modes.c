@@ -26,6 +26,20 @@ void sq_fem_modes_free(sq_fem_modes *m)
     memset(m, 0, sizeof *m);
 }
 
+/* The lowest modes solved for `count`: keep those in [fmin, fmax] (ascending, so a
+ * contiguous run), shapes with them. */
+static void keep_band(sq_fem_modes *out, size_t nd, double fmin, double fmax)
+{
+    size_t a = 0, b = out->count;
+    while (a < b && out->modes[a].frequency_hz < fmin)
+        a++;
+    while (b > a && out->modes[b - 1].frequency_hz > fmax)
+        b--;
+    memmove(out->modes, out->modes + a, (b - a) * sizeof *out->modes);
+    memmove(out->shapes, out->shapes + a * nd, (b - a) * nd * sizeof *out->shapes);
+    out->count = b - a;
+}
+
 sq_status sq_fem_modes_solve(sq_ctx *ctx, const sq_fem_mesh *mesh, const sq_material *mat,
                              const sq_fem_options *opt, sq_fem_modes *out)
 {
@@ -49,7 +63,7 @@ sq_status sq_fem_modes_solve(sq_ctx *ctx, const sq_fem_mesh *mesh, const sq_mate
     sq_eigen_options eo;
     sq_eigen_defaults(&eo);
     eo.tol = opt->tol;
-    if (opt->fmax_hz > 0) {
+    if (opt->fmax_hz > 0 && opt->count == 0) {
         eo.fmin_hz = opt->fmin_hz;
         eo.fmax_hz = opt->fmax_hz;
     } else {
@@ -70,7 +84,7 @@ sq_status sq_fem_modes_solve(sq_ctx *ctx, const sq_fem_mesh *mesh, const sq_mate
     /* The rigid-body pairs of a free-free rotor are the lowest six (their frequencies are
      * rounding: some 1e-8 of the elastic ones). */
     size_t r = er.count < nrigid ? er.count : nrigid;
-    if (opt->fmax_hz > 0 && opt->fmin_hz > 0)
+    if (opt->fmax_hz > 0 && opt->count == 0 && opt->fmin_hz > 0)
         r = 0; /* a band above zero holds none */
     out->rigid_count = r;
     out->count = er.count - r;
@@ -100,6 +114,8 @@ sq_status sq_fem_modes_solve(sq_ctx *ctx, const sq_fem_mesh *mesh, const sq_mate
         if (rigid)
             md->family = SQ_FEM_RIGID;
     }
+    if (opt->fmax_hz > 0 && opt->count > 0)
+        keep_band(out, nd, opt->fmin_hz, opt->fmax_hz);
 done:
     sq_eigen_result_free(&er);
     sq_fem_system_free(&sys, &cc);

@@ -30,6 +30,18 @@ types = set(piece.find('Cells')[2].text.split())
 assert types == {'25'}, types
 PY
 
+# --count with --fmax: the lowest N of the modes up to fmax, the same numbers as --count
+# alone (the analytic method's convention); here (0,0), (1,0) x 2, (2,0) x 2 lie below 1700 Hz
+# and (3,0) above it
+n8=$(json_get "[m['frequency_hz'] for m in d['modes']]")
+run modes "$EX/thesis-rotor-fe.ini" --method fe "${SMALL[@]}" --count 8 --fmax 1700 --json
+expect_rc 0 "fe --count --fmax"
+[ "$(json_get "[m['frequency_hz'] for m in d['modes']] == $n8[:5]")" = "True" ] \
+    || fail "--count 8 --fmax 1700: the five modes below 1700 Hz of --count 8"
+run modes "$EX/thesis-rotor-fe.ini" --method fe "${SMALL[@]}" --count 3 --fmax 1700 --json
+[ "$(json_get "len(d['modes']) == 3 and all(abs(m['frequency_hz'] / f - 1) < 1e-9 for m, f in zip(d['modes'], $n8))")" = "True" ] \
+    || fail "--count 3 --fmax 1700: the lowest three (another ARPACK run: equal to 1e-9)"
+
 run modes "$EX/thesis-rotor-fe.ini" --method fe "${SMALL[@]}" --count 3 --json \
     --set disc.inner_edge=free
 expect_rc 0 "free-free"
