@@ -17,21 +17,6 @@ static char *suffixed(const char *prefix, const char *suffix)
     return p;
 }
 
-/* The legend is written from the top right corner down, one row per 5 % of the y range
- * (src/plot), over whatever lies there.  This is the y (in data units, log10 when log) that
- * a one-point line series (which draws nothing) must reach so that the y range rises and
- * the legend's rows lie in an empty band above data spanning lo..hi: with the 5 % padding on
- * both ends and the range raised to S, the lowest of L rows (plus a row's height) stays above
- * the data when S (1.05 - 1.1 (0.05 L + 0.07)) >= hi - lo. */
-static double legend_band(double lo, double hi, size_t rows, int log)
-{
-    double room = 1.05 - 1.1 * (0.05 * (double)rows + 0.07);
-    room = room > 0.2 ? room : 0.2;
-    if (log)
-        return pow(10.0, log10(lo) + (log10(hi) - log10(lo)) / room);
-    return lo + (hi - lo) / room;
-}
-
 /* Channel labels "resp 1:+3 / ref 2:+3". */
 static void channel_label(const sq_ema_frf *frf, size_t c, char *buf, size_t size)
 {
@@ -139,9 +124,6 @@ sq_status sq_ema_plot_stab(sq_ctx *ctx, const char *path, const sq_ema_frf *frf,
         }
         s[ns++] = (sq_plot_series){px + n0, py + n0, off - n0, "selected", SQ_PLOT_POINTS, 13, 7};
     }
-    /* An empty band above the selected markers for the legend. */
-    double band_x[1] = {frf->freq[0]}, band_y[1] = {legend_band(omin, top, ns, 0)};
-    s[ns++] = (sq_plot_series){band_x, band_y, 1, NULL, SQ_PLOT_LINE, 0, 0};
     sq_plot_axes ax = {"stabilisation diagram (LSCF)", "frequency (Hz)", "model order", 0, 0, 0, 0};
     sq_status st = sq_plot_xy(ctx, path, &ax, s, ns);
     free(sum);
@@ -155,10 +137,9 @@ sq_status sq_ema_plot_synth(sq_ctx *ctx, const char *path, const sq_ema_frf *frf
 {
     size_t nf = frf->nf, shown = frf->nch < 6 ? frf->nch : 6;
     double *y = sq_calloc(ctx, 2 * shown * nf, sizeof *y);
-    sq_plot_series *s = sq_calloc(ctx, 2 * shown + 1, sizeof *s);
+    sq_plot_series *s = sq_calloc(ctx, 2 * shown, sizeof *s);
     /* Colour-map-0 colours that read on white (no yellow, no white). */
     static const int colors[6] = {1, 9, 3, 13, 8, 10};
-    double lo = INFINITY, hi = 0;
     char(*labels)[64] = sq_calloc(ctx, 2 * shown, sizeof *labels);
     if (!y || !s || !labels) {
         free(y);
@@ -174,13 +155,6 @@ sq_status sq_ema_plot_synth(sq_ctx *ctx, const char *path, const sq_ema_frf *frf
             y[(2 * c + 1) * nf + k] =
                 dc ? NAN : fmax(cabs(sq_ema_synth(frf, modal, c, frf->freq[k])), 1e-30);
         }
-        for (size_t k = 0; k < 2 * nf; k++) {
-            double v = y[2 * c * nf + k];
-            if (isfinite(v)) {
-                lo = fmin(lo, v);
-                hi = fmax(hi, v);
-            }
-        }
         char ch[48];
         channel_label(frf, c, ch, sizeof ch);
         snprintf(labels[2 * c], sizeof labels[0], "measured %s", ch);
@@ -190,11 +164,8 @@ sq_status sq_ema_plot_synth(sq_ctx *ctx, const char *path, const sq_ema_frf *frf
         s[2 * c + 1] = (sq_plot_series){frf->freq, y + (2 * c + 1) * nf, nf, labels[2 * c + 1],
                                         SQ_PLOT_POINTS, colors[c], 1};
     }
-    /* An empty band above the curves for the legend. */
-    double band_x[1] = {frf->freq[nf - 1]}, band_y[1] = {hi > lo ? legend_band(lo, hi, 2 * shown, 1) : 1};
-    s[2 * shown] = (sq_plot_series){band_x, band_y, 1, NULL, SQ_PLOT_LINE, 0, 0};
     sq_plot_axes ax = {"measured and synthesised FRFs (LSFD)", "frequency (Hz)", "|H|", 0, 1, 0, 0};
-    sq_status st = sq_plot_xy(ctx, path, &ax, s, 2 * shown + 1);
+    sq_status st = sq_plot_xy(ctx, path, &ax, s, 2 * shown);
     free(y);
     free(s);
     free(labels);

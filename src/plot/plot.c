@@ -118,24 +118,66 @@ static void draw_series(const sq_plot_series *s, size_t k, int logx, int logy)
     free(y);
 }
 
-static void draw_legend(const sq_plot_series *s, size_t n, const double r[4])
+/* Legend layout: rows of labels under the x-axis label, in one column, or two (filled
+ * across, so that pairs of series share a row) when the labels are short and many. */
+typedef struct {
+    int rows, columns;
+} legend_layout;
+
+static legend_layout legend_plan(const sq_plot_series *s, size_t n)
 {
-    int row = 0;
+    size_t count = 0, width = 0;
+    for (size_t k = 0; k < n; k++)
+        if (s[k].label) {
+            count++;
+            width = strlen(s[k].label) > width ? strlen(s[k].label) : width;
+        }
+    legend_layout L = {0, count > 3 && width <= 36 ? 2 : 1};
+    L.rows = (int)((count + (size_t)L.columns - 1) / (size_t)L.columns);
+    return L;
+}
+
+/* Character heights below the viewport where legend row `row` sits (the tick labels and
+ * the x-axis label take the first four). */
+static double legend_row_disp(int row)
+{
+    return 5.0 + 1.4 * row;
+}
+
+/* The legend under the plotting area, each label in its series' colour, so that it never
+ * hides data. */
+static void draw_legend(const sq_plot_series *s, size_t n, legend_layout L)
+{
+    int k_shown = 0;
     for (size_t k = 0; k < n; k++) {
         if (!s[k].label)
             continue;
         plcol0(s[k].color ? s[k].color : auto_colors[k % (sizeof auto_colors / sizeof *auto_colors)]);
-        double x = r[1] - 0.02 * (r[1] - r[0]);
-        double y = r[3] - (0.05 + 0.05 * row++) * (r[3] - r[2]);
-        plptex(x, y, 1, 0, 1.0, s[k].label);
+        int col = k_shown % L.columns, row = k_shown / L.columns; /* across, then down */
+        plmtex("b", legend_row_disp(row), 0.5 * col, 0.0, s[k].label);
+        k_shown++;
     }
     plcol0(15);
 }
 
-static void draw_axes(const sq_plot_axes *a, const double r[4])
+/* Axes and labels on the standard viewport (PLplot's plenv), raised at the bottom by the
+ * room the legend's rows need. */
+static void draw_axes(const sq_plot_axes *a, const double r[4], legend_layout L)
 {
     plcol0(15);
-    plenv(r[0], r[1], r[2], r[3], 0, (a->log_x ? 10 : 0) + (a->log_y ? 20 : 0));
+    pladv(0);
+    plvsta();
+    if (L.rows) {
+        PLFLT x0, x1, y0, y1, def, ht, px0, px1, py0, py1;
+        plgvpd(&x0, &x1, &y0, &y1);
+        plgchr(&def, &ht);           /* character height, mm */
+        plgspa(&px0, &px1, &py0, &py1); /* subpage, mm */
+        double room = (legend_row_disp(L.rows - 1) - 2.5) * ht / (py1 - py0);
+        room = room < 0.5 * (y1 - y0) ? room : 0.5 * (y1 - y0);
+        plvpor(x0, x1, y0 + room, y1);
+    }
+    plwind(r[0], r[1], r[2], r[3]);
+    plbox(a->log_x ? "bclnst" : "bcnst", 0.0, 0, a->log_y ? "bclnstv" : "bcnstv", 0.0, 0);
     pllab(a->xlabel ? a->xlabel : "", a->ylabel ? a->ylabel : "", a->title ? a->title : "");
 }
 
@@ -148,10 +190,11 @@ sq_status sq_plot_xy(sq_ctx *ctx, const char *path, const sq_plot_axes *axes,
         return s;
     double r[4];
     series_range(series, nseries, axes->log_x, axes->log_y, r);
-    draw_axes(axes, r);
+    legend_layout L = legend_plan(series, nseries);
+    draw_axes(axes, r, L);
     for (size_t k = 0; k < nseries; k++)
         draw_series(&series[k], k, axes->log_x, axes->log_y);
-    draw_legend(series, nseries, r);
+    draw_legend(series, nseries, L);
     return sq_plot_end(ctx, &tmp);
 }
 
@@ -170,7 +213,7 @@ sq_status sq_plot_panels(sq_ctx *ctx, const char *path, const sq_plot_axes *axes
         a.ylabel = series[k].label ? series[k].label : axes->ylabel;
         if (k > 0)
             a.title = NULL;
-        draw_axes(&a, r);
+        draw_axes(&a, r, (legend_layout){0, 1});
         sq_plot_series one = series[k];
         one.label = NULL;
         draw_series(&one, 0, axes->log_x, axes->log_y);
