@@ -29,7 +29,7 @@ static void draw_colorbar(const PLFLT *clevel, const char *label)
 {
     PLINT n_values = SQ_PLOT_LEVELS;
     const PLFLT *values[1] = {clevel};
-    PLINT label_opts[1] = {PL_COLORBAR_LABEL_BOTTOM};
+    PLINT label_opts[1] = {PL_COLORBAR_LABEL_RIGHT}; /* along the bar: never off the page */
     const char *labels[1] = {label ? label : ""};
     const char *axis_opts[1] = {"bcvtm"};
     PLFLT ticks[1] = {0};
@@ -135,6 +135,13 @@ sq_status sq_plot_map(sq_ctx *ctx, const char *path, const sq_plot_axes *axes, c
                 hi = fmax(hi, v);
             }
         }
+    /* a field that changes sign (a stability map's real part) is drawn symmetric about
+     * zero, so that the diverging map's white is zero, and gets its zero contour */
+    const int sign_change = lo < 0 && hi > 0;
+    if (sign_change) {
+        hi = fmax(-lo, hi);
+        lo = -hi;
+    }
     PLFLT clevel[SQ_PLOT_LEVELS];
     levels(isfinite(lo) ? lo : 0, isfinite(hi) ? hi : 1, clevel);
     PLFLT *xv = malloc(nx * sizeof(PLFLT)), *yv = malloc(ny * sizeof(PLFLT));
@@ -153,11 +160,19 @@ sq_status sq_plot_map(sq_ctx *ctx, const char *path, const sq_plot_axes *axes, c
     PLcGrid grid = {xv, yv, NULL, (PLINT)nx, (PLINT)ny, 0};
     diverging_colormap();
     plcol0(15);
+    pladv(0);
     plvpor(0.1, 0.8, 0.12, 0.9);
     plwind(x[0], x[nx - 1], y[0], y[ny - 1]);
     plshades((const PLFLT *const *)zz, (PLINT)nx, (PLINT)ny, NULL, x[0], x[nx - 1], y[0],
              y[ny - 1], clevel, SQ_PLOT_LEVELS, 0, 0, 0, plfill, 1, pltr1, &grid);
     plcol0(15);
+    if (sign_change) {
+        PLFLT zero[1] = {0};
+        plwidth(2);
+        plcont((const PLFLT *const *)zz, (PLINT)nx, (PLINT)ny, 1, (PLINT)nx, 1, (PLINT)ny, zero,
+               1, pltr1, &grid);
+        plwidth(1);
+    }
     plbox("bcnst", 0, 0, "bcnstv", 0, 0);
     pllab(axes->xlabel ? axes->xlabel : "", axes->ylabel ? axes->ylabel : "",
           axes->title ? axes->title : "");
