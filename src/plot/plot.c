@@ -15,9 +15,26 @@ static int ends_with(const char *s, const char *suffix)
     return n >= m && strcmp(s + n - m, suffix) == 0;
 }
 
+/* PLplot reports a misuse (plabort) through a process-wide handler without a user pointer;
+ * plotting is serial (PLplot is not thread-safe), so one record of the first message of
+ * the current plot serves.  The library never prints: the message becomes the plot's error. */
+static int plot_failed;
+static char plot_message[256];
+static PLINT plot_errcode;
+static char plot_errmsg[320]; /* PLplot copies up to 255 characters; set, it prints nothing */
+
+static void on_plabort(const char *message)
+{
+    if (!plot_failed)
+        snprintf(plot_message, sizeof plot_message, "%s", message);
+    plot_failed = 1;
+}
+
 sq_status sq_plot_begin(sq_ctx *ctx, const char *path, int width, int height, int nx, int ny,
                         sq_output *tmp)
 {
+    plot_failed = 0;
+    plsabort(on_plabort);
     /* PLplot writes the file itself: reserve the temporary name, then let it write there. */
     sq_status s = sq_output_open(ctx, path, tmp);
     if (s != SQ_OK)
@@ -26,6 +43,7 @@ sq_status sq_plot_begin(sq_ctx *ctx, const char *path, int width, int height, in
     tmp->fp = NULL;
     PLINT stream;
     plmkstrm(&stream);
+    plsError(&plot_errcode, plot_errmsg);
     plsdev(ends_with(path, ".svg") ? "svgcairo" : "pngcairo");
     plsfnam(tmp->tmp_path);
     char geometry[64];
@@ -43,6 +61,12 @@ sq_status sq_plot_begin(sq_ctx *ctx, const char *path, int width, int height, in
 sq_status sq_plot_end(sq_ctx *ctx, sq_output *tmp)
 {
     plend1();
+    if (plot_failed) {
+        sq_status s = sq_error(ctx, SQ_ERR_LIBRARY, "plot %s: PLplot: %s", tmp->path,
+                               plot_message);
+        sq_output_abort(tmp);
+        return s;
+    }
     FILE *f = fopen(tmp->tmp_path, "r");
     if (!f) {
         sq_output_abort(tmp);
