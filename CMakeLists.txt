@@ -117,7 +117,20 @@ set_target_properties(squeal_cli PROPERTIES OUTPUT_NAME squeal)
 target_link_libraries(squeal_cli PRIVATE squeal_static PkgConfig::CJSON m)
 sq_link_modules(squeal_cli)
 
-install(TARGETS squeal squeal_static squeal_cli
+# squeal-mpi: the same tool built with MPI, whose sweep splits its points across the
+# processes of mpirun (cli/cli_mpi.c); plain squeal stays free of MPI's start-up.
+find_package(MPI COMPONENTS C)
+set(SQ_CLI_TARGETS squeal_cli)
+if(MPI_C_FOUND)
+  add_executable(squeal_mpi ${SQ_CLI_SOURCES})
+  set_target_properties(squeal_mpi PROPERTIES OUTPUT_NAME squeal-mpi)
+  target_compile_definitions(squeal_mpi PRIVATE SQ_HAVE_MPI)
+  target_link_libraries(squeal_mpi PRIVATE squeal_static PkgConfig::CJSON m MPI::MPI_C)
+  sq_link_modules(squeal_mpi)
+  list(APPEND SQ_CLI_TARGETS squeal_mpi)
+endif()
+
+install(TARGETS squeal squeal_static ${SQ_CLI_TARGETS}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli_mpi.h"
 #include "dyn_cli.h"
 #include "squeal/sq_io.h"
 #include "squeal/sq_plot.h"
@@ -164,8 +165,30 @@ static int run(sq_cli *cli)
     sq_dyn_model *m = NULL;
     if ((code = sq_cli_dyn_load(cli, &m)))
         goto done;
+    /* under mpirun (squeal-mpi) every process takes a block of the points */
+    const size_t np = spec.axis[0].count * (spec.naxis == 2 ? spec.axis[1].count : 1);
+    const int nproc = sq_cli_mpi_size();
+    if ((size_t)nproc > np) {
+        sq_dyn_model_free(m);
+        code = sq_cli_usage_error(cli, "%d processes for %zu sweep points: run at most %zu",
+                                  nproc, np, np);
+        goto done;
+    }
+    if (nproc > 1)
+        sq_cli_mpi_share(np, &spec.first, &spec.count);
     sq_dyn_sweep_result *r = NULL;
     sq_status s = sq_dyn_sweep(cli->ctx, m, &spec, &r);
+    char msg[1024];
+    snprintf(msg, sizeof msg, "%s", s == SQ_OK ? "" : sq_ctx_last_error(cli->ctx));
+    sq_status all = sq_cli_mpi_gather_sweep(r, s, msg, sizeof msg);
+    if (all != SQ_OK && s == SQ_OK)
+        s = sq_error(cli->ctx, all, "%s", msg); /* another process failed */
+    if (sq_cli_mpi_rank() > 0) { /* rank 0 reports and writes */
+        sq_dyn_sweep_free(r);
+        sq_dyn_model_free(m);
+        code = s == SQ_OK ? 0 : sq_cli_fail(cli, s);
+        goto done;
+    }
     if (s == SQ_OK && cli->out_dir) {
         s = write_csv(cli, &spec, r);
         if (s == SQ_OK)

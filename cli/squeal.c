@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "cli_mpi.h"
 
 static void print_overview(FILE *fp)
 {
@@ -144,7 +145,7 @@ static void print_log(sq_log_level level, const char *message, void *user)
             level == SQ_LOG_WARNING ? "warning: " : "", message);
 }
 
-int main(int argc, char **argv)
+static int run_command(int argc, char **argv)
 {
     if (argc < 2) {
         print_overview(stderr);
@@ -198,5 +199,23 @@ done:
     free(cli.sets);
     free(cli.opt_names);
     free(cli.opt_values);
+    return code;
+}
+
+int main(int argc, char **argv)
+{
+    sq_cli_mpi_init(&argc, &argv);
+    int code = 0;
+    if (sq_cli_mpi_rank() == 0) {
+        code = run_command(argc, argv);
+    } else if (argc >= 2 && strcmp(argv[1], "sweep") == 0) {
+        /* squeal-mpi's other processes: a share of the sweep's points, silent (rank 0
+         * prints every message, a failure of theirs included) */
+        if (!freopen("/dev/null", "w", stdout) || !freopen("/dev/null", "w", stderr))
+            code = 1;
+        else
+            code = run_command(argc, argv);
+    }
+    sq_cli_mpi_finalize();
     return code;
 }

@@ -21,13 +21,17 @@ foreach(src ${SQ_UNIT_TESTS})
     ENVIRONMENT "SQ_SOURCE_DIR=${PROJECT_SOURCE_DIR};SQ_SHARED_DIR=${PROJECT_SOURCE_DIR}/../shared;OMP_NUM_THREADS=2;SQUEAL_CACHE_DIR=${SQ_TEST_MODEL_CACHE}")
 endforeach()
 
-# Command-line answer tests: tests/cli/<name>.sh run the built squeal.
+# Command-line answer tests: tests/cli/<name>.sh run the built squeal (and squeal-mpi).
+set(SQ_MPI_TOOL "")
+if(TARGET squeal_mpi)
+  set(SQ_MPI_TOOL "$<TARGET_FILE:squeal_mpi>")
+endif()
 file(GLOB SQ_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(src ${SQ_CLI_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_test(NAME cli_${name} COMMAND bash ${src})
   set_tests_properties(cli_${name} PROPERTIES SKIP_RETURN_CODE 77
-    ENVIRONMENT "SQUEAL=$<TARGET_FILE:squeal_cli>;SQ_SOURCE_DIR=${PROJECT_SOURCE_DIR};SQ_SHARED_DIR=${PROJECT_SOURCE_DIR}/../shared;SQ_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/cli-tmp/${name};OMP_NUM_THREADS=2;SQUEAL_CACHE_DIR=${SQ_TEST_MODEL_CACHE}")
+    ENVIRONMENT "SQUEAL=$<TARGET_FILE:squeal_cli>;SQUEAL_MPI=${SQ_MPI_TOOL};SQ_SOURCE_DIR=${PROJECT_SOURCE_DIR};SQ_SHARED_DIR=${PROJECT_SOURCE_DIR}/../shared;SQ_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/cli-tmp/${name};OMP_NUM_THREADS=2;SQUEAL_CACHE_DIR=${SQ_TEST_MODEL_CACHE}")
 endforeach()
 
 # Failing-allocator tests (test_*_alloc) also run under valgrind, which fails on any leak.

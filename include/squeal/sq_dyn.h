@@ -219,6 +219,10 @@ typedef struct {
     size_t naxis;             /* 1 or 2 */
     sq_dyn_axis axis[2];
     int simulate;             /* also simulate each point */
+    /* A share of the points, for a sweep split across processes (squeal-mpi): points
+     * first .. first + count - 1 (p = i0 * n1 + i1) are computed, the others left NAN /
+     * -1 as "not computed".  count = 0: every point. */
+    size_t first, count;
 } sq_dyn_sweep_spec;
 
 typedef struct {

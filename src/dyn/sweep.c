@@ -196,7 +196,19 @@ sq_status sq_dyn_sweep(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_sweep_sp
         sq_dyn_sweep_free(r);
         return st;
     }
-    const size_t np = r->npoint, nchunk = (np + DYN_SWEEP_CHUNK - 1) / DYN_SWEEP_CHUNK;
+    const size_t np = r->npoint;
+    if (spec->count > 0 && (spec->first >= np || spec->count > np - spec->first)) {
+        sq_dyn_sweep_free(r);
+        return sq_error(ctx, SQ_ERR_USAGE, "sweep share %zu..%zu outside the %zu points",
+                        spec->first, spec->first + spec->count - 1, np);
+    }
+    /* this call's share; the points outside it stay "not computed" */
+    const size_t p0 = spec->count ? spec->first : 0, pn = spec->count ? spec->count : np;
+    const size_t nchunk = (pn + DYN_SWEEP_CHUNK - 1) / DYN_SWEEP_CHUNK;
+    for (size_t p = 0; p < np; p++) {
+        r->max_real[p] = r->frequency_hz[p] = r->amplitude[p] = r->period_s[p] = NAN;
+        r->stable[p] = r->classification[p] = -1;
+    }
     size_t done = 0, failed = 0;
     int cancel = 0, nomem = 0;
     int threads = sq_ctx_threads(ctx);
@@ -223,8 +235,9 @@ sq_status sq_dyn_sweep(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_sweep_sp
             stop = cancel;
             if (stop || !f[0])
                 continue;
-            const size_t p1 = (chunk + 1) * DYN_SWEEP_CHUNK < np ? (chunk + 1) * DYN_SWEEP_CHUNK : np;
-            size_t p = chunk * DYN_SWEEP_CHUNK;
+            const size_t pa = p0 + chunk * DYN_SWEEP_CHUNK,
+                         p1 = pa + DYN_SWEEP_CHUNK < p0 + pn ? pa + DYN_SWEEP_CHUNK : p0 + pn;
+            size_t p = pa;
             for (; p < p1; p++) {
                 *f[0] = r->value0[p / r->n1];
                 if (f[1])
@@ -239,9 +252,9 @@ sq_status sq_dyn_sweep(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_sweep_sp
             }
             size_t now;
 #pragma omp atomic capture
-            now = done += p - chunk * DYN_SWEEP_CHUNK;
+            now = done += p - pa;
             if (omp_get_thread_num() == 0 &&
-                sq_progress(ctx, (double)now / (double)np, "sweep") != SQ_OK) {
+                sq_progress(ctx, (double)now / (double)pn, "sweep") != SQ_OK) {
 #pragma omp atomic write
                 cancel = 1;
             }
