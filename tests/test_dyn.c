@@ -244,6 +244,24 @@ static void test_sweep(sq_ctx *ctx)
         for (size_t p = 0; p < r1->npoint; p++)
             SQ_CHECK_REL(r1->max_real[p], fmax(-0.05, (2 * r1->value0[p] - 0.1) / 2), 1e-7,
                          "Shin closed form at each sweep point");
+        /* a share of the points (one process of squeal-mpi): the same numbers there,
+         * "not computed" elsewhere; a share beyond the points is refused */
+        sq_dyn_sweep_result *rs = NULL;
+        spec.first = 3;
+        spec.count = 5;
+        SQ_CHECK_STATUS(sq_dyn_sweep(ctx, m, &spec, &rs), SQ_OK, ctx);
+        for (size_t p = 0; rs && p < rs->npoint; p++) {
+            int in = p >= 3 && p < 8;
+            SQ_CHECK(in ? rs->max_real[p] == r1->max_real[p] && rs->stable[p] == r1->stable[p]
+                        : isnan(rs->max_real[p]) && rs->stable[p] == -1,
+                     in ? "share: the full sweep's numbers" : "outside the share: not computed");
+        }
+        sq_dyn_sweep_free(rs);
+        spec.first = 8;
+        spec.count = 4;
+        rs = NULL;
+        SQ_CHECK_STATUS(sq_dyn_sweep(ctx, m, &spec, &rs), SQ_ERR_USAGE, ctx);
+        spec.first = spec.count = 0;
     }
     sq_dyn_axis_parse(ctx, "friction f.nothing=0:1:3", &spec.axis[1]);
     sq_dyn_sweep_result *bad = NULL;
