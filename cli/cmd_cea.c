@@ -239,7 +239,7 @@ static int run(sq_cli *cli)
         char *dir = sq_cli_out_path(cli, "");
         st = dir ? sq_cea_write_tables(cli->ctx, dir, &r) : SQ_ERR_IO;
         if (st == SQ_OK)
-            st = sq_cea_write_plots(cli->ctx, dir, &r, cli->svg);
+            st = sq_cea_write_plots(cli->ctx, dir, &r);
         free(dir);
     }
     if (st == SQ_OK && vtk)

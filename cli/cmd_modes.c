@@ -23,7 +23,7 @@ static int plot_shapes(sq_cli *cli, const sq_disc *disc, const sq_plate_modes *m
     size_t np = modes->count < MAXP ? modes->count : MAXP;
     if (np == 0)
         return 0;
-    char *path = sq_cli_out_path(cli, cli->svg ? "mode_shapes.svg" : "mode_shapes.png");
+    char *path = sq_cli_out_path(cli, "mode_shapes.png");
     double *field = calloc(np * NR * NT, sizeof *field);
     sq_plot_annulus_panel panels[MAXP];
     char titles[MAXP][64];

@@ -115,7 +115,7 @@ static int write_plots(job *jb)
         fs[k] = (sq_plot_series){jb->freq + 1, jb->amp + k * jb->nf + 1, jb->nf - 1,
                                  jb->p.probes[k].name, SQ_PLOT_LINE, 0, 0};
     }
-    const char *ext = cli->svg ? "svg" : "png";
+    const char *ext = "png"; /* --svg: the plot module adds .svg copies */
     char name[64];
     if (s == SQ_OK && np) {
         snprintf(name, sizeof name, "response.%s", ext);
@@ -205,7 +205,7 @@ static int write_static(job *jb)
         s = sq_csv_write(cli->ctx, path, &tab, "static deflection D A w = p under the constant loads");
     }
     if (s == SQ_OK) {
-        char *png = sq_cli_out_path(cli, cli->svg ? "static.svg" : "static.png");
+        char *png = sq_cli_out_path(cli, "static.png");
         s = png ? sq_plot_annulus(cli->ctx, png, "static deflection (m)", jb->m->disc.inner_radius,
                                   jb->m->disc.outer_radius, nr, nt, field)
                 : SQ_ERR_IO;

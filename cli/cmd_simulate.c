@@ -150,7 +150,7 @@ static sq_status write_spectrum(sq_cli *cli, const sq_dyn_model *m, const sq_dyn
 static sq_status plot_all(sq_cli *cli, const sq_dyn_model *m, const sq_dyn_result *r)
 {
     const size_t n = r->ndof, nt = r->nt;
-    const char *ext = cli->svg ? "svg" : "png";
+    const char *ext = "png"; /* --svg: the plot module adds .svg copies */
     double *col = calloc(nt * 2 * n + 1, sizeof *col);
     sq_plot_series *ser = calloc(n + 1, sizeof *ser);
     char (*labels)[96] = calloc(n + 1, sizeof *labels);

@@ -58,7 +58,7 @@ static sq_status write_csv(sq_cli *cli, const sq_dyn_sweep_spec *spec, const sq_
 static sq_status plot(sq_cli *cli, const sq_dyn_sweep_spec *spec, const sq_dyn_sweep_result *r)
 {
     char name[64], title[256];
-    snprintf(name, sizeof name, "sweep.%s", cli->svg ? "svg" : "png");
+    snprintf(name, sizeof name, "sweep.png"); /* --svg adds sweep.svg */
     char *path = sq_cli_out_path(cli, name);
     if (!path)
         return SQ_ERR_IO;

@@ -59,7 +59,7 @@ static int plot_shapes(sq_cli *cli, const sq_fem_mesh *mesh, const sq_fem_modes 
     char titles[MAXP][96], title[96], name[32];
     if (!field)
         return sq_cli_fail(cli, SQ_ERR_NOMEM);
-    const char *ext = cli->svg ? "svg" : "png";
+    const char *ext = "png"; /* --svg: the plot module adds .svg copies */
     sq_status s = SQ_OK;
     double r0 = mesh->ring_r[0], r1 = mesh->ring_r[mesh->ring_nr - 1];
     for (size_t k = 0; k < modes->count && s == SQ_OK; k++) {

@@ -188,6 +188,7 @@ static int run_command(int argc, char **argv)
     if (code != 0)
         goto done;
     sq_ctx_set_threads(cli.ctx, cli.threads);
+    sq_ctx_set_svg_copies(cli.ctx, cli.svg);
     sq_ctx_set_log(cli.ctx, print_log, &cli);
     if (!cli.quiet && isatty(STDERR_FILENO))
         sq_ctx_set_progress(cli.ctx, draw_progress, &cli);

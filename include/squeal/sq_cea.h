@@ -203,9 +203,9 @@ sq_status sq_cea_config_system(sq_ctx *ctx, sq_config *cfg, sq_cea_system **out,
  * cea_basis.csv (reduced), cea_merge.csv (the zoom of every onset); and the plots
  * cea_frequency.png and cea_real.png (frequency and real part against mu, unstable points
  * highlighted), and, when there is an onset, cea_merge.png and cea_merge_real.png (the
- * first unstable track and its partner around the critical mu); svg = 1 adds .svg copies. */
+ * first unstable track and its partner around the critical mu); .svg copies as sq_ctx_set_svg_copies asks. */
 sq_status sq_cea_write_tables(sq_ctx *ctx, const char *dir, const sq_cea_result *r);
-sq_status sq_cea_write_plots(sq_ctx *ctx, const char *dir, const sq_cea_result *r, int svg);
+sq_status sq_cea_write_plots(sq_ctx *ctx, const char *dir, const sq_cea_result *r);
 
 /* VTK unstructured grid (.vtu) with the complex mode shapes of the unstable modes at the
  * step of largest instability index, each at `phases` phases of one period (point fields

@@ -53,6 +53,9 @@ void sq_ctx_set_progress(sq_ctx *ctx, sq_progress_fn fn, void *user);
 /* Threads used by parallel loops (OpenMP); 0 = the OpenMP default. */
 void sq_ctx_set_threads(sq_ctx *ctx, int threads);
 int sq_ctx_threads(const sq_ctx *ctx);
+/* Every plot written as .png also gets an .svg copy beside it (the CLI's --svg). */
+void sq_ctx_set_svg_copies(sq_ctx *ctx, int on);
+int sq_ctx_svg_copies(const sq_ctx *ctx);
 
 /* The detail of the last error ("file:line: ..."), possibly several lines; "" when none. */
 const char *sq_ctx_last_error(const sq_ctx *ctx);

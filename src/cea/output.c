@@ -287,20 +287,19 @@ static sq_status plot_merge(sq_ctx *ctx, const char *path, const sq_cea_result *
     return st;
 }
 
-sq_status sq_cea_write_plots(sq_ctx *ctx, const char *dir, const sq_cea_result *r, int svg)
+sq_status sq_cea_write_plots(sq_ctx *ctx, const char *dir, const sq_cea_result *r)
 {
     const char *names[4] = {"cea_frequency", "cea_real", "cea_merge", "cea_merge_real"};
     int nplots = r->nmerges > 0 ? 4 : 2;
     sq_status st = SQ_OK;
-    for (int w = 0; w < nplots && st == SQ_OK; w++)
-        for (int f = 0; f < (svg ? 2 : 1) && st == SQ_OK; f++) {
-            char name[64];
-            snprintf(name, sizeof name, "%s.%s", names[w], f ? "svg" : "png");
-            char *path = sq_path_join(dir, name);
-            if (!path)
-                return sq_error(ctx, SQ_ERR_NOMEM, "cea: out of memory");
-            st = w < 2 ? plot_one(ctx, path, r, w) : plot_merge(ctx, path, r, w - 2);
-            free(path);
-        }
+    for (int w = 0; w < nplots && st == SQ_OK; w++) {
+        char name[64];
+        snprintf(name, sizeof name, "%s.png", names[w]); /* .svg copies: sq_ctx_set_svg_copies */
+        char *path = sq_path_join(dir, name);
+        if (!path)
+            return sq_error(ctx, SQ_ERR_NOMEM, "cea: out of memory");
+        st = w < 2 ? plot_one(ctx, path, r, w) : plot_merge(ctx, path, r, w - 2);
+        free(path);
+    }
     return st;
 }

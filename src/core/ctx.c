@@ -14,6 +14,7 @@ struct sq_ctx {
     sq_progress_fn progress;
     void *progress_user;
     int threads;
+    int svg_copies;
     long fail_alloc_after; /* tests: sq_calloc fails after this many successes; < 0 never */
 };
 
@@ -52,6 +53,8 @@ void sq_ctx_set_progress(sq_ctx *ctx, sq_progress_fn fn, void *user)
 }
 
 void sq_ctx_set_threads(sq_ctx *ctx, int threads) { ctx->threads = threads > 0 ? threads : 0; }
+void sq_ctx_set_svg_copies(sq_ctx *ctx, int on) { ctx->svg_copies = on != 0; }
+int sq_ctx_svg_copies(const sq_ctx *ctx) { return ctx ? ctx->svg_copies : 0; }
 int sq_ctx_threads(const sq_ctx *ctx) { return ctx ? ctx->threads : 0; }
 void sq_ctx_fail_alloc_after(sq_ctx *ctx, long count) { ctx->fail_alloc_after = count; }
 

@@ -58,6 +58,19 @@ sq_status sq_plot_begin(sq_ctx *ctx, const char *path, int width, int height, in
     return SQ_OK;
 }
 
+char *sq_plot_svg_twin(const sq_ctx *ctx, const char *path)
+{
+    if (!sq_ctx_svg_copies(ctx) || !ends_with(path, ".png"))
+        return NULL;
+    size_t n = strlen(path);
+    char *t = malloc(n + 1);
+    if (t) {
+        memcpy(t, path, n - 3);
+        memcpy(t + n - 3, "svg", 4);
+    }
+    return t;
+}
+
 sq_status sq_plot_end(sq_ctx *ctx, sq_output *tmp)
 {
     plend1();
@@ -205,8 +218,8 @@ static void draw_axes(const sq_plot_axes *a, const double r[4], legend_layout L)
     pllab(a->xlabel ? a->xlabel : "", a->ylabel ? a->ylabel : "", a->title ? a->title : "");
 }
 
-sq_status sq_plot_xy(sq_ctx *ctx, const char *path, const sq_plot_axes *axes,
-                     const sq_plot_series *series, size_t nseries)
+static sq_status xy_once(sq_ctx *ctx, const char *path, const sq_plot_axes *axes,
+                         const sq_plot_series *series, size_t nseries)
 {
     sq_output tmp;
     sq_status s = sq_plot_begin(ctx, path, axes->width, axes->height, 1, 1, &tmp);
@@ -222,8 +235,14 @@ sq_status sq_plot_xy(sq_ctx *ctx, const char *path, const sq_plot_axes *axes,
     return sq_plot_end(ctx, &tmp);
 }
 
-sq_status sq_plot_panels(sq_ctx *ctx, const char *path, const sq_plot_axes *axes,
-                         const sq_plot_series *series, size_t npanels)
+sq_status sq_plot_xy(sq_ctx *ctx, const char *path, const sq_plot_axes *axes,
+                     const sq_plot_series *series, size_t nseries)
+{
+    SQ_PLOT_WITH_TWIN(ctx, path, xy_once(ctx, P, axes, series, nseries));
+}
+
+static sq_status panels_once(sq_ctx *ctx, const char *path, const sq_plot_axes *axes,
+                             const sq_plot_series *series, size_t npanels)
 {
     sq_output tmp;
     int height = axes->height > 0 ? axes->height : (int)(250 * npanels + 100);
@@ -243,4 +262,10 @@ sq_status sq_plot_panels(sq_ctx *ctx, const char *path, const sq_plot_axes *axes
         draw_series(&one, 0, axes->log_x, axes->log_y);
     }
     return sq_plot_end(ctx, &tmp);
+}
+
+sq_status sq_plot_panels(sq_ctx *ctx, const char *path, const sq_plot_axes *axes,
+                         const sq_plot_series *series, size_t npanels)
+{
+    SQ_PLOT_WITH_TWIN(ctx, path, panels_once(ctx, P, axes, series, npanels));
 }

@@ -81,9 +81,9 @@ static void annulus_panel(double r_inner, double r_outer, size_t nr, size_t nthe
     }
 }
 
-sq_status sq_plot_annulus_grid(sq_ctx *ctx, const char *path, double r_inner, double r_outer,
-                               size_t nr, size_t ntheta, const sq_plot_annulus_panel *panels,
-                               size_t npanels)
+static sq_status annulus_once(sq_ctx *ctx, const char *path, double r_inner, double r_outer,
+                              size_t nr, size_t ntheta, const sq_plot_annulus_panel *panels,
+                              size_t npanels)
 {
     if (nr < 2 || ntheta < 3 || npanels == 0)
         return sq_error(ctx, SQ_ERR_INTERNAL, "annulus plot needs nr >= 2, ntheta >= 3, a panel");
@@ -107,6 +107,14 @@ sq_status sq_plot_annulus_grid(sq_ctx *ctx, const char *path, double r_inner, do
     return sq_plot_end(ctx, &tmp);
 }
 
+sq_status sq_plot_annulus_grid(sq_ctx *ctx, const char *path, double r_inner, double r_outer,
+                               size_t nr, size_t ntheta, const sq_plot_annulus_panel *panels,
+                               size_t npanels)
+{
+    SQ_PLOT_WITH_TWIN(ctx, path,
+                      annulus_once(ctx, P, r_inner, r_outer, nr, ntheta, panels, npanels));
+}
+
 sq_status sq_plot_annulus(sq_ctx *ctx, const char *path, const char *title, double r_inner,
                           double r_outer, size_t nr, size_t ntheta, const double *value)
 {
@@ -114,8 +122,9 @@ sq_status sq_plot_annulus(sq_ctx *ctx, const char *path, const char *title, doub
     return sq_plot_annulus_grid(ctx, path, r_inner, r_outer, nr, ntheta, &p, 1);
 }
 
-sq_status sq_plot_map(sq_ctx *ctx, const char *path, const sq_plot_axes *axes, const double *x,
-                      size_t nx, const double *y, size_t ny, const double *z, const char *zlabel)
+static sq_status map_once(sq_ctx *ctx, const char *path, const sq_plot_axes *axes,
+                          const double *x, size_t nx, const double *y, size_t ny, const double *z,
+                          const char *zlabel)
 {
     if (nx < 2 || ny < 2)
         return sq_error(ctx, SQ_ERR_INTERNAL, "colour map needs at least 2 x 2 points");
@@ -181,4 +190,10 @@ sq_status sq_plot_map(sq_ctx *ctx, const char *path, const sq_plot_axes *axes, c
     free(yv);
     plFree2dGrid(zz, (PLINT)nx, (PLINT)ny);
     return sq_plot_end(ctx, &tmp);
+}
+
+sq_status sq_plot_map(sq_ctx *ctx, const char *path, const sq_plot_axes *axes, const double *x,
+                      size_t nx, const double *y, size_t ny, const double *z, const char *zlabel)
+{
+    SQ_PLOT_WITH_TWIN(ctx, path, map_once(ctx, P, axes, x, nx, y, ny, z, zlabel));
 }
