@@ -94,6 +94,17 @@ static int blown_up(const double *y, int ny)
     return !(big < DYN_BLOWUP);
 }
 
+/* The state left DYN_BLOWUP after nt - 1 steps, at t: an error for a bare run, a recorded
+ * run stops there (nt samples) and is classified divergent. */
+static sq_status left_bound(sq_ctx *ctx, sq_dyn_result *r, size_t nt, double t)
+{
+    if (!r)
+        return sq_error(ctx, SQ_ERR_UNSTABLE, "the state left %g at t = %g s", DYN_BLOWUP, t);
+    r->nt = nt;
+    r->stopped = 1;
+    return SQ_OK;
+}
+
 /* Steps k.. of an all-slip stretch by the compiled model (compile.c): returns the step at
  * which a contact must change mode, nsteps, or (with *blowup set) the number of steps
  * after which the state left DYN_BLOWUP.  A recorded run goes one step at a time, checked
@@ -138,14 +149,8 @@ DYN_INLINE sq_status rk4_steps(sq_ctx *ctx, dyn_sys *S, double *y, double h, siz
         if (slipping && K->fn) {
             int blowup = 0;
             k = compiled_steps(S, K, y, h, k, nsteps, r, mode, dir, w + 12 * (n + 1), &blowup);
-            if (blowup) {
-                if (!r)
-                    return sq_error(ctx, SQ_ERR_UNSTABLE, "the state left %g at t = %g s",
-                                    DYN_BLOWUP, (double)k * h);
-                r->nt = k;
-                r->stopped = 1;
-                return SQ_OK;
-            }
+            if (blowup)
+                return left_bound(ctx, r, k, (double)k * h);
             if (k >= nsteps)
                 break;
         }
@@ -165,19 +170,8 @@ DYN_INLINE sq_status rk4_steps(sq_ctx *ctx, dyn_sys *S, double *y, double h, siz
             return fail ? SQ_ERR_NOMEM
                         : sq_error(ctx, SQ_ERR_SINGULAR,
                                    "stuck contacts form a singular constraint at t = %g s", t);
-        if ((k & 63) == 63 || r) {
-            double big = 0;
-            for (int i = 0; i < ny; i++)
-                big = fmax(big, fabs(y[i]));
-            if (!(big < DYN_BLOWUP)) {
-                if (!r)
-                    return sq_error(ctx, SQ_ERR_UNSTABLE, "the state left %g at t = %g s",
-                                    DYN_BLOWUP, t + h);
-                r->nt = k + 1;
-                r->stopped = 1;
-                return SQ_OK;
-            }
-        }
+        if (((k & 63) == 63 || r) && blown_up(y, ny))
+            return left_bound(ctx, r, k + 1, t + h);
         if (r)
             dyn_record(S, r, k + 1, t + h, y, mode);
     }

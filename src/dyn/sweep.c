@@ -65,14 +65,13 @@ static double axis_value(const sq_dyn_axis *ax, size_t i)
                           : ax->start + (ax->stop - ax->start) * (double)i / (double)(ax->count - 1);
 }
 
-/* One grid point on the thread's own model copy.  A point without equilibrium or whose run
+/* One grid point on the thread's own model copy (its results start "not computed", NAN / -1,
+ * from alloc_result).  A point without equilibrium or whose run
  * fails is recorded as failed; running out of memory stops the sweep (SQ_ERR_NOMEM). */
 static sq_status eval_point(sq_ctx *tctx, sq_dyn_model *mc, const sq_dyn_sweep_spec *spec,
                             sq_dyn_sweep_result *r, size_t p, size_t *failed)
 {
     sq_dyn_stability_result *s = NULL;
-    r->max_real[p] = r->frequency_hz[p] = NAN;
-    r->stable[p] = -1;
     sq_status st = sq_dyn_stability(tctx, mc, &s);
     if (st == SQ_ERR_NOMEM)
         return st;
@@ -95,8 +94,6 @@ static sq_status eval_point(sq_ctx *tctx, sq_dyn_model *mc, const sq_dyn_sweep_s
     o.keep_history = 0;
     o.spectrum = 0;
     sq_dyn_result *res = NULL;
-    r->classification[p] = -1;
-    r->amplitude[p] = r->period_s[p] = NAN;
     if ((st = sq_dyn_simulate(tctx, mc, &o, &res)) != SQ_OK) {
         (*failed)++;
         return st == SQ_ERR_NOMEM ? st : SQ_OK;
@@ -135,6 +132,11 @@ static sq_status alloc_result(sq_ctx *ctx, const sq_dyn_sweep_spec *spec, sq_dyn
         r->value0[i] = axis_value(&spec->axis[0], i);
     for (size_t i = 0; i < r->n1; i++)
         r->value1[i] = spec->naxis == 2 ? axis_value(&spec->axis[1], i) : NAN;
+    /* every point "not computed" until its evaluation (or another process) fills it */
+    for (size_t p = 0; p < np; p++) {
+        r->max_real[p] = r->frequency_hz[p] = r->amplitude[p] = r->period_s[p] = NAN;
+        r->stable[p] = r->classification[p] = -1;
+    }
     return SQ_OK;
 }
 
@@ -205,10 +207,6 @@ sq_status sq_dyn_sweep(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_sweep_sp
     /* this call's share; the points outside it stay "not computed" */
     const size_t p0 = spec->count ? spec->first : 0, pn = spec->count ? spec->count : np;
     const size_t nchunk = (pn + DYN_SWEEP_CHUNK - 1) / DYN_SWEEP_CHUNK;
-    for (size_t p = 0; p < np; p++) {
-        r->max_real[p] = r->frequency_hz[p] = r->amplitude[p] = r->period_s[p] = NAN;
-        r->stable[p] = r->classification[p] = -1;
-    }
     size_t done = 0, failed = 0;
     int cancel = 0, nomem = 0;
     int threads = sq_ctx_threads(ctx);
