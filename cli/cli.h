@@ -91,5 +91,7 @@ int sq_cli_human(const sq_cli *cli);
 #include "squeal/sq_plate.h"
 int sq_cli_report_plate_modes(sq_cli *cli, const char *method, const char *title,
                               const sq_plate_modes *modes);
-/* --count N and --fmax HZ of "squeal modes" into opt (cli/cmd_modes.c); exit code. */
-int sq_cli_mode_range(sq_cli *cli, sq_plate_options *opt);
+/* --count N and --fmax HZ of "squeal modes" (every method) over the defaults in *count and
+ * *fmax_hz: --fmax alone is every mode up to it (count 0), both the lowest N of those
+ * (cli/cmd_modes.c); exit code. */
+int sq_cli_mode_range(sq_cli *cli, size_t *count, double *fmax_hz);

@@ -91,18 +91,17 @@ static int write_radial_shapes(sq_cli *cli, const sq_disc *disc, const sq_plate_
     return code;
 }
 
-/* --count and --fmax into plate options. */
-int sq_cli_mode_range(sq_cli *cli, sq_plate_options *opt)
+int sq_cli_mode_range(sq_cli *cli, size_t *count_out, double *fmax_hz)
 {
-    long count = (long)opt->count;
-    double fmax = opt->fmax_hz;
+    long count = (long)*count_out;
+    double fmax = *fmax_hz;
     if (sq_cli_opt_long(cli, "count", 1, 100000, &count) < 0 ||
         sq_cli_opt_real(cli, "fmax", 1e-6, 1e12, &fmax) < 0)
         return 2;
     if (sq_cli_opt(cli, "fmax") && !sq_cli_opt(cli, "count"))
         count = 0;
-    opt->count = (size_t)count;
-    opt->fmax_hz = fmax;
+    *count_out = (size_t)count;
+    *fmax_hz = fmax;
     return 0;
 }
 
@@ -115,7 +114,7 @@ static int run_analytic(sq_cli *cli)
         return code;
     sq_plate_options opt;
     sq_plate_defaults(&opt);
-    if ((code = sq_cli_mode_range(cli, &opt)))
+    if ((code = sq_cli_mode_range(cli, &opt.count, &opt.fmax_hz)))
         return code;
     sq_plate_modes modes;
     sq_status s = sq_plate_modes_exact(cli->ctx, &disc, &opt, &modes);

@@ -28,7 +28,7 @@ int sq_modes_run_fd(sq_cli *cli)
     sq_plate_options opt;
     sq_plate_defaults(&opt);
     if (!code)
-        code = sq_cli_mode_range(cli, &opt);
+        code = sq_cli_mode_range(cli, &opt.count, &opt.fmax_hz);
     if (code) {
         sq_fd_free(m);
         return code;

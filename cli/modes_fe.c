@@ -126,15 +126,8 @@ int sq_modes_run_fe(sq_cli *cli)
         return code;
     sq_fem_options opt;
     sq_fem_defaults(&opt);
-    long count = (long)opt.count;
-    double fmax = 0;
-    if (sq_cli_opt_long(cli, "count", 1, 100000, &count) < 0 ||
-        sq_cli_opt_real(cli, "fmax", 1e-6, 1e12, &fmax) < 0)
-        return 2;
-    /* as for the other methods: --fmax alone is every mode up to it, with --count the
-     * lowest N of those */
-    opt.count = sq_cli_opt(cli, "fmax") && !sq_cli_opt(cli, "count") ? 0 : (size_t)count;
-    opt.fmax_hz = sq_cli_opt(cli, "fmax") ? fmax : 0;
+    if ((code = sq_cli_mode_range(cli, &opt.count, &opt.fmax_hz)))
+        return code;
     sq_fem_use_huge_pages(); /* before the first CHOLMOD call of this process */
     sq_fem_mesh mesh;
     sq_status s = sq_fem_mesh_build(cli->ctx, &model, &mesh);
