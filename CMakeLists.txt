@@ -91,7 +91,7 @@ function(sq_link_modules target)
 endfunction()
 
 # Modules in dependency order; each src/<name>/CMakeLists.txt calls sq_module().
-set(SQ_MODULE_DIRS core plot plate fem cea dyn ema)
+set(SQ_MODULE_DIRS core model mesh sparse plot plate fd fem cea dyn ema)
 foreach(d ${SQ_MODULE_DIRS})
   if(EXISTS ${PROJECT_SOURCE_DIR}/src/${d}/CMakeLists.txt)
     add_subdirectory(src/${d})
@@ -102,7 +102,11 @@ get_property(SQ_ALL_MODULES GLOBAL PROPERTY SQ_MODULES)
 # The library, shared and static, from every module's objects.
 add_library(squeal SHARED)
 add_library(squeal_static STATIC)
+# GSL (with its own CBLAS, libgslcblas) comes first on the link line, so that the cblas_*
+# calls of GSL, sparse and cea resolve as they always have: the library's numbers must not
+# depend on the order in which modules are listed.
 foreach(t squeal squeal_static)
+  target_link_libraries(${t} PRIVATE PkgConfig::GSL)
   sq_link_modules(${t} ${SQ_ALL_MODULES})
   target_include_directories(${t} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

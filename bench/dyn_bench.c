@@ -12,7 +12,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "squeal/sq_config.h"
+#include "squeal/sq_core.h"
 #include "squeal/sq_dyn.h"
 
 typedef struct {

@@ -5,7 +5,6 @@
 
 #include <cjson/cJSON.h>
 
-#include "squeal/sq_config.h"
 #include "squeal/sq_core.h"
 
 /* A command-specific option: "--count N" (takes_value = 1) or "--simulate" (0). */

@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "cli.h"
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 
 const char *sq_cli_opt(const sq_cli *cli, const char *name)
 {

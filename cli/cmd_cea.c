@@ -8,6 +8,7 @@
 #include "cli.h"
 #include "squeal/sq_cea.h"
 #include "squeal/sq_fem.h"
+#include "squeal/sq_sparse.h"
 
 /* --mu START:STOP:COUNT */
 static int parse_mu(sq_cli *cli, sq_cea_options *opt)
@@ -211,7 +212,7 @@ static cJSON *to_json(const sq_cea_result *r)
 
 static int run(sq_cli *cli)
 {
-    sq_fem_use_huge_pages(); /* before the first CHOLMOD call: the real modes' factorisation */
+    sq_sparse_use_huge_pages(); /* before the first CHOLMOD call: the real modes' factorisation */
     int code = sq_cli_load_config(cli, cli->args[0]);
     if (code)
         return code;

@@ -8,7 +8,7 @@
 
 #include "cli.h"
 #include "squeal/sq_ema.h"
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 
 #define MAXA 8
 

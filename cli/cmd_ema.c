@@ -8,7 +8,7 @@
 
 #include "cli.h"
 #include "squeal/sq_ema.h"
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 
 typedef struct {
     sq_uff_file uff;
@@ -173,7 +173,7 @@ static int report(sq_cli *cli, const ema_run *r, const sq_ema_lscf_options *opt)
             } else {
                 const sq_ema_mode *md = &r->modal.modes[m];
                 sq_cli_json_number(o, "frequency_hz", md->freq_hz);
-                sq_cli_json_number(o, "damped_frequency_hz", cimag(md->lambda) / (2 * 3.14159265358979));
+                sq_cli_json_number(o, "damped_frequency_hz", cimag(md->lambda) / (2 * SQ_PI));
                 sq_cli_json_number(o, "damping_ratio", md->zeta);
                 sq_cli_json_number(o, "mpc", md->mpc);
                 sq_cli_json_number(o, "mpd_deg", md->mpd_deg);

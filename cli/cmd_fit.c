@@ -5,7 +5,7 @@
 #include <string.h>
 
 #include "cli.h"
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 
 static int write_pairs_csv(sq_cli *cli, const sq_fit_result *r)
 {

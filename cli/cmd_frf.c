@@ -7,7 +7,7 @@
 
 #include "cli.h"
 #include "squeal/sq_ema.h"
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 
 /* [frf] keys into options; input file name into *input. */
 static void load_options(sq_config *cfg, sq_ema_frf_options *o, const char **input,
@@ -100,7 +100,7 @@ static int write_outputs(sq_cli *cli, const sq_ema_frf_result *r, const sq_ema_h
         row[0] = r->frf.freq[k];
         for (size_t c = 0; c < nc; c++) {
             double complex h = r->frf.h[c * nf + k];
-            double v[5] = {creal(h), cimag(h), cabs(h), carg(h) * 180 / 3.14159265358979,
+            double v[5] = {creal(h), cimag(h), cabs(h), carg(h) * 180 / SQ_PI,
                            r->coherence[c * nf + k]};
             memcpy(row + 1 + 5 * c, v, sizeof v);
         }

@@ -9,7 +9,7 @@
 #include <string.h>
 
 #include "cli.h"
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 #include "squeal/sq_plot.h"
 
 /* The fd and fe methods live in cli/modes_fd.c and cli/modes_fe.c. */
@@ -38,7 +38,7 @@ static int plot_shapes(sq_cli *cli, const sq_disc *disc, const sq_plate_modes *m
             double r = disc->inner_radius + (disc->outer_radius - disc->inner_radius) * i / (NR - 1);
             double w = sq_plate_mode_shape(m, disc, r);
             for (int j = 0; j < NT; j++)
-                field[(p * NR + i) * NT + j] = w * cos(m->nodal_diameters * 2 * M_PI * j / NT);
+                field[(p * NR + i) * NT + j] = w * cos(m->nodal_diameters * 2 * SQ_PI * j / NT);
         }
         snprintf(titles[p], sizeof titles[p], "%.1f Hz  (n, s) = (%d, %d)", m->frequency_hz,
                  m->nodal_diameters, m->nodal_circles);

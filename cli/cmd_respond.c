@@ -8,10 +8,10 @@
 
 #include "cli.h"
 #include "squeal/sq_fd.h"
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 #include "squeal/sq_plot.h"
 
-#define DEG (180 / 3.14159265358979323846)
+#define DEG (180 / SQ_PI)
 #define MAXPEAKS 8
 
 typedef struct {

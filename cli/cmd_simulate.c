@@ -6,7 +6,7 @@
 #include <string.h>
 
 #include "dyn_cli.h"
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 #include "squeal/sq_plot.h"
 
 /* Load CONFIG into a model (shared by simulate, stability and sweep).  Returns an exit code. */

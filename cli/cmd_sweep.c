@@ -7,7 +7,7 @@
 
 #include "cli_mpi.h"
 #include "dyn_cli.h"
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 #include "squeal/sq_plot.h"
 
 static sq_status write_csv(sq_cli *cli, const sq_dyn_sweep_spec *spec, const sq_dyn_sweep_result *r)

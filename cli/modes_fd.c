@@ -44,7 +44,7 @@ int sq_modes_run_fd(sq_cli *cli)
              "Finite-difference modes (polar grid %zu x %zu, dr = %.4g m, dtheta = %.4g deg) of "
              "an annular Kirchhoff plate (%s inner edge, %s outer edge)\n"
              "b = %g m, a = %g m, h = %g m, E = %g Pa, nu = %g, rho = %g kg/m^3",
-             m->nr, m->nt, m->dr, m->dtheta * 180 / 3.14159265358979323846,
+             m->nr, m->nt, m->dr, m->dtheta * 180 / SQ_PI,
              sq_edge_names[disc.inner_edge], sq_edge_names[disc.outer_edge], disc.inner_radius,
              disc.outer_radius, disc.thickness, disc.material.youngs_modulus,
              disc.material.poisson_ratio, disc.material.density);

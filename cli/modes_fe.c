@@ -5,7 +5,8 @@
 
 #include "cli.h"
 #include "squeal/sq_fem.h"
-#include "squeal/sq_io.h"
+#include "squeal/sq_sparse.h"
+#include "squeal/sq_core.h"
 #include "squeal/sq_plot.h"
 
 static cJSON *mode_json(const sq_fem_mode *m)
@@ -50,7 +51,7 @@ static int write_csv(sq_cli *cli, const sq_fem_modes *modes)
 
 /* Contours of the axial displacement of the out-of-plane modes: one PNG each
  * (mode_NN.png) and the first nine side by side (mode_shapes.png). */
-static int plot_shapes(sq_cli *cli, const sq_fem_mesh *mesh, const sq_fem_modes *modes)
+static int plot_shapes(sq_cli *cli, const sq_mesh *mesh, const sq_fem_modes *modes)
 {
     enum { MAXP = 9 };
     size_t per = mesh->ring_nr * mesh->ring_nt, nr = 0, nt = 0, np = 0;
@@ -92,7 +93,7 @@ static int plot_shapes(sq_cli *cli, const sq_fem_mesh *mesh, const sq_fem_modes 
     return sq_cli_fail(cli, s);
 }
 
-static void print_table(const sq_fem_model *model, const sq_fem_mesh *mesh,
+static void print_table(const sq_mesh_rotor *model, const sq_mesh *mesh,
                         const sq_fem_modes *modes)
 {
     const sq_disc *d = &model->disc;
@@ -119,8 +120,8 @@ static void print_table(const sq_fem_model *model, const sq_fem_mesh *mesh,
 
 int sq_modes_run_fe(sq_cli *cli)
 {
-    sq_fem_model model;
-    sq_fem_load(cli->cfg, &model);
+    sq_mesh_rotor model;
+    sq_mesh_rotor_load(cli->cfg, &model);
     int code = sq_cli_finish_config(cli);
     if (code)
         return code;
@@ -128,15 +129,15 @@ int sq_modes_run_fe(sq_cli *cli)
     sq_fem_defaults(&opt);
     if ((code = sq_cli_mode_range(cli, &opt.count, &opt.fmax_hz)))
         return code;
-    sq_fem_use_huge_pages(); /* before the first CHOLMOD call of this process */
-    sq_fem_mesh mesh;
-    sq_status s = sq_fem_mesh_build(cli->ctx, &model, &mesh);
+    sq_sparse_use_huge_pages(); /* before the first CHOLMOD call of this process */
+    sq_mesh mesh;
+    sq_status s = sq_mesh_rotor_build(cli->ctx, &model, &mesh);
     if (s != SQ_OK)
         return sq_cli_fail(cli, s);
     sq_fem_modes modes;
     s = sq_fem_modes_solve(cli->ctx, &mesh, &model.disc.material, &opt, &modes);
     if (s != SQ_OK) {
-        sq_fem_mesh_free(&mesh);
+        sq_mesh_free(&mesh);
         code = sq_cli_fail(cli, s);
         sq_fem_modes_free(&modes);
         return code;
@@ -172,6 +173,6 @@ int sq_modes_run_fe(sq_cli *cli)
         print_table(&model, &mesh, &modes);
     }
     sq_fem_modes_free(&modes);
-    sq_fem_mesh_free(&mesh);
+    sq_mesh_free(&mesh);
     return code;
 }

@@ -3,7 +3,7 @@
 #include <stdlib.h>
 
 #include "cli.h"
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 
 static cJSON *mode_json(const sq_plate_mode *m)
 {

@@ -1,5 +1,5 @@
 # Unit tests: tests/test_<module>[_<topic>].c links module <module> and its dependencies
-# (plus modules named in the test's "// modules: a b" first-line comment).
+# (plus modules named in a "// modules: a b" line of the test).
 # Exit code 77 means skipped (a reference or shared data file is absent).
 # Models the tests compile (src/dyn/compile.c) go to a cache in the build tree, not ~/.cache.
 set(SQ_TEST_MODEL_CACHE ${CMAKE_CURRENT_BINARY_DIR}/model-cache)
@@ -8,7 +8,7 @@ foreach(src ${SQ_UNIT_TESTS})
   get_filename_component(name ${src} NAME_WE)
   string(REGEX MATCH "^test_([a-z]+)" _ ${name})
   set(mod ${CMAKE_MATCH_1})
-  file(STRINGS ${src} first LIMIT_COUNT 1)
+  file(STRINGS ${src} first REGEX "^// modules: " LIMIT_COUNT 1)
   set(extra "")
   if(first MATCHES "modules: ([a-z ]+)")
     string(REPLACE " " ";" extra "${CMAKE_MATCH_1}")

@@ -5,7 +5,7 @@
 
 #include <stdio.h>
 
-#include "squeal/sq_config.h"
+#include "squeal/sq_core.h"
 #include "squeal/sq_dyn.h"
 
 static inline sq_dyn_model *model_from(sq_ctx *ctx, const char *text)

@@ -11,7 +11,7 @@
 
 #include "sq_test.h"
 #include "squeal/sq_cea.h"
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 
 /* One whole analysis as `squeal cea` does it: config, system, options, run, tables. */
 static sq_status analyse(sq_ctx *ctx, const char *text, const char *outdir, double *mu_c,

@@ -1,8 +1,7 @@
 /* test_core_config.c: the configuration loader: typed getters, ranges, every problem of a
  * file reported in one run with file:line, unknown keys with suggestions, --set overrides. */
 #include "sq_test.h"
-#include "squeal/sq_config.h"
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 
 static const char *text =
     "[disc]\n"

@@ -1,6 +1,6 @@
 /* test_core_mac.c: the modal assurance criterion against hand-computed values. */
 #include "sq_test.h"
-#include "squeal/sq_mac.h"
+#include "squeal/sq_core.h"
 
 int main(void)
 {

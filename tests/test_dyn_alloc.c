@@ -9,7 +9,7 @@
 #include <unistd.h>
 
 #include "sq_test.h"
-#include "squeal/sq_config.h"
+#include "squeal/sq_core.h"
 #include "squeal/sq_dyn.h"
 
 /* Two dofs on a belt and on each other: every kind of element, a tabulated force and law,

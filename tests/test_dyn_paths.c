@@ -15,7 +15,7 @@
 
 #include "sq_test.h"
 #include "dyn_test_model.h"
-#include "squeal/sq_config.h"
+#include "squeal/sq_core.h"
 #include "squeal/sq_dyn.h"
 
 static char tmpdir[64];

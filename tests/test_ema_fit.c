@@ -6,13 +6,13 @@
 
 #include "sq_test.h"
 #include "squeal/sq_ema.h"
-#include "squeal/sq_mac.h"
+#include "squeal/sq_core.h"
 
 #define NM 3
 #define NCH 5
 static const double F[NM] = {100.0, 230.0, 410.0};   /* Hz */
 static const double Z[NM] = {0.010, 0.015, 0.008};
-static double shape(int m, int c) { return cos((m + 1) * 3.14159265358979 * (c + 0.5) / NCH); }
+static double shape(int m, int c) { return cos((m + 1) * M_PI * (c + 0.5) / NCH); }
 
 /* Receptance (p = 0) or accelerance (p = 2) of mass-normalised real modes. */
 static void make_frf(sq_ema_frf *frf, int p, double noise, unsigned long seed)

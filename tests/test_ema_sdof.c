@@ -5,7 +5,7 @@
 
 #include "sq_test.h"
 #include "squeal/sq_ema.h"
-#include "squeal/sq_mac.h"
+#include "squeal/sq_core.h"
 
 int main(void)
 {

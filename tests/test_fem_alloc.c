@@ -9,17 +9,19 @@
 #include <cblas.h>
 #include <omp.h>
 
-#include "squeal/sq_eigen.h"
+#include <cholmod.h>
+
+#include "squeal/sq_sparse.h"
 #include "squeal/sq_fem.h"
 #include "sq_test.h"
 
 /* Path 0: mesh, assembly and ARPACK (forced: the model is below the dense limit) of a
  * clamped 8-node ring, 72 DOFs.  Path 1: sq_fem_modes_solve of a free-free 8-node ring
  * (dense LAPACK, rigid-body modes apart, classification), 48 DOFs.  Lowest 3 frequencies in f. */
-static sq_status solve(sq_ctx *ctx, const sq_fem_model *m, int path, double *f)
+static sq_status solve(sq_ctx *ctx, const sq_mesh_rotor *m, int path, double *f)
 {
-    sq_fem_mesh mesh;
-    sq_status s = sq_fem_mesh_build(ctx, m, &mesh);
+    sq_mesh mesh;
+    sq_status s = sq_mesh_rotor_build(ctx, m, &mesh);
     if (s != SQ_OK)
         return s;
     if (path == 1) {
@@ -37,23 +39,23 @@ static sq_status solve(sq_ctx *ctx, const sq_fem_model *m, int path, double *f)
         cholmod_common cc;
         cholmod_start(&cc);
         sq_fem_system sys;
-        sq_eigen_result er;
+        sq_sparse_eigen_result er;
         memset(&er, 0, sizeof er);
         s = sq_fem_assemble(ctx, &mesh, &m->disc.material, &cc, &sys);
         if (s == SQ_OK) {
-            sq_eigen_options eo;
-            sq_eigen_defaults(&eo);
+            sq_sparse_eigen_options eo;
+            sq_sparse_eigen_defaults(&eo);
             eo.count = 3;
-            eo.method = SQ_EIGEN_ARPACK;
-            s = sq_eigen_solve(ctx, sys.K, sys.M, &cc, &eo, &er);
+            eo.method = SQ_SPARSE_EIGEN_ARPACK;
+            s = sq_sparse_eigen_solve(ctx, sys.K, sys.M, &cc, &eo, &er);
         }
         for (size_t i = 0; s == SQ_OK && i < 3; i++)
             f[i] = sqrt(er.omega2[i]);
-        sq_eigen_result_free(&er);
+        sq_sparse_eigen_result_free(&er);
         sq_fem_system_free(&sys, &cc);
         cholmod_finish(&cc);
     }
-    sq_fem_mesh_free(&mesh);
+    sq_mesh_free(&mesh);
     return s;
 }
 
@@ -65,9 +67,9 @@ int main(void)
     openblas_set_num_threads(1);
     sq_ctx *ctx = sq_ctx_create();
     sq_ctx_set_threads(ctx, 1);
-    sq_fem_model m = {0};
+    sq_mesh_rotor m = {0};
     m.disc = (sq_disc){0.045, 0.133, 0.012, SQ_EDGE_CLAMPED, SQ_EDGE_FREE, {1.2e11, 0.211, 7200}};
-    const sq_fem_mesh_options meshes[2] = {{2, 6, 1, 1}, {1, 4, 1, 1}};
+    const sq_mesh_options meshes[2] = {{2, 6, 1, 1}, {1, 4, 1, 1}};
     const sq_edge inner[2] = {SQ_EDGE_CLAMPED, SQ_EDGE_FREE};
     for (int path = 0; path < 2; path++) {
         m.mesh = meshes[path];

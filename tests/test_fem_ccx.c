@@ -35,12 +35,12 @@ static size_t read_dat(const char *path, double *f, size_t max)
     return n;
 }
 
-static void compare(const char *dir, const char *name, const sq_fem_model *model, size_t count)
+static void compare(const char *dir, const char *name, const sq_mesh_rotor *model, size_t count)
 {
     sq_ctx *ctx = sq_ctx_create();
-    sq_fem_mesh mesh;
+    sq_mesh mesh;
     sq_fem_modes modes;
-    SQ_CHECK_STATUS(sq_fem_mesh_build(ctx, model, &mesh), SQ_OK, ctx);
+    SQ_CHECK_STATUS(sq_mesh_rotor_build(ctx, model, &mesh), SQ_OK, ctx);
     sq_fem_options opt;
     sq_fem_defaults(&opt);
     opt.count = count;
@@ -61,7 +61,7 @@ static void compare(const char *dir, const char *name, const sq_fem_model *model
            modes.dofs, modes.modes[0].frequency_hz, f[0], n, modes.modes[n - 1].frequency_hz,
            f[n - 1]);
     sq_fem_modes_free(&modes);
-    sq_fem_mesh_free(&mesh);
+    sq_mesh_free(&mesh);
     sq_ctx_free(ctx);
 }
 
@@ -72,15 +72,15 @@ int main(void)
     char dir[] = "/tmp/sq_fem_ccx_XXXXXX";
     if (!mkdtemp(dir))
         SQ_TEST_SKIP("no temporary directory");
-    sq_fem_model m;
+    sq_mesh_rotor m;
     memset(&m, 0, sizeof m);
     m.disc = (sq_disc){0.045, 0.133, 0.012, SQ_EDGE_CLAMPED, SQ_EDGE_FREE, {1.2e11, 0.211, 7200}};
-    m.mesh = (sq_fem_mesh_options){2, 16, 1, 2};
+    m.mesh = (sq_mesh_options){2, 16, 1, 2};
     compare(dir, "annulus20", &m, 20);
-    m.mesh = (sq_fem_mesh_options){3, 24, 2, 1};
+    m.mesh = (sq_mesh_options){3, 24, 2, 1};
     compare(dir, "annulus8", &m, 12);
     m.hat = (sq_hat){1, 0.006, 0.04, 0.008, 0.02, 0.03, SQ_HAT_CLAMP_BOLT_CIRCLE};
-    m.mesh = (sq_fem_mesh_options){2, 12, 1, 2};
+    m.mesh = (sq_mesh_options){2, 12, 1, 2};
     compare(dir, "hat20", &m, 12);
     char cmd[256];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);

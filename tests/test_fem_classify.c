@@ -14,7 +14,7 @@
 #include "sq_test.h"
 
 /* Cylindrical component c (0 r, 1 theta, 2 z) of node n's displacement. */
-static double comp(const sq_fem_mesh *m, const double *u, int n, int c)
+static double comp(const sq_mesh *m, const double *u, int n, int c)
 {
     double x = m->xyz[3 * n], y = m->xyz[3 * n + 1], r = hypot(x, y);
     const double *v = u + 3 * (size_t)n;
@@ -44,12 +44,12 @@ static int sign_changes(const double *v, size_t n, int cyclic)
 int main(void)
 {
     sq_ctx *ctx = sq_ctx_create();
-    sq_fem_model model = {0};
+    sq_mesh_rotor model = {0};
     model.disc = (sq_disc){0.045, 0.133, 0.012, SQ_EDGE_CLAMPED, SQ_EDGE_FREE,
                            {1.2e11, 0.211, 7200}};
-    model.mesh = (sq_fem_mesh_options){6, 48, 2, 2};
-    sq_fem_mesh mesh;
-    SQ_CHECK_STATUS(sq_fem_mesh_build(ctx, &model, &mesh), SQ_OK, ctx);
+    model.mesh = (sq_mesh_options){6, 48, 2, 2};
+    sq_mesh mesh;
+    SQ_CHECK_STATUS(sq_mesh_rotor_build(ctx, &model, &mesh), SQ_OK, ctx);
     sq_fem_options opt;
     sq_fem_defaults(&opt);
     sq_fem_modes md;
@@ -107,7 +107,7 @@ int main(void)
     SQ_CHECK(found == 2, "the in-plane n = 1 pair near 6.1 kHz, both listed");
     free(line);
     sq_fem_modes_free(&md);
-    sq_fem_mesh_free(&mesh);
+    sq_mesh_free(&mesh);
     sq_ctx_free(ctx);
     SQ_TEST_DONE();
 }

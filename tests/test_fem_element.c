@@ -10,7 +10,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "squeal/sq_eigen.h"
+#include <cholmod.h>
+
+#include "squeal/sq_sparse.h"
 #include "squeal/sq_fem.h"
 #include "sq_test.h"
 
@@ -77,19 +79,19 @@ static void single_element(int nn)
     cholmod_dense Md = Kd;
     Md.x = Me;
     cholmod_sparse *K = cholmod_dense_to_sparse(&Kd, 1, &c), *M = cholmod_dense_to_sparse(&Md, 1, &c);
-    sq_eigen_options opt;
-    sq_eigen_defaults(&opt);
+    sq_sparse_eigen_options opt;
+    sq_sparse_eigen_defaults(&opt);
     opt.count = (size_t)nd;
-    opt.method = SQ_EIGEN_DENSE;
-    sq_eigen_result r;
-    SQ_CHECK_STATUS(sq_eigen_solve(ctx, K, M, &c, &opt, &r), SQ_OK, ctx);
+    opt.method = SQ_SPARSE_EIGEN_DENSE;
+    sq_sparse_eigen_result r;
+    SQ_CHECK_STATUS(sq_sparse_eigen_solve(ctx, K, M, &c, &opt, &r), SQ_OK, ctx);
     double lmax = r.omega2[r.count - 1];
     int zeros = 0;
     for (size_t k = 0; k < r.count; k++)
         zeros += fabs(r.omega2[k]) < 1e-10 * lmax;
     SQ_CHECK(zeros == 6, "exactly six rigid-body modes");
     SQ_CHECK(r.omega2[6] > 1e-4 * lmax, "the seventh mode deforms the element");
-    sq_eigen_result_free(&r);
+    sq_sparse_eigen_result_free(&r);
     cholmod_free_sparse(&K, &c);
     cholmod_free_sparse(&M, &c);
     cholmod_finish(&c);
@@ -139,7 +141,7 @@ static void patch(int order)
                 for (int l = 0; l < 3; l++)
                     xyz[3 * n + l] = 0.5 * (X[i0][j0][k0][l] + X[i1][j1][k1][l]);
             }
-    sq_fem_mesh m;
+    sq_mesh m;
     memset(&m, 0, sizeof m);
     m.nnodes = nn;
     m.xyz = xyz;
@@ -215,7 +217,7 @@ static void patch(int order)
     sq_fem_system_free(&sys, &c);
     cholmod_finish(&c);
     sq_ctx_free(ctx);
-    sq_fem_mesh_free(&m);
+    sq_mesh_free(&m);
     free(id);
 }
 

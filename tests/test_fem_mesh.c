@@ -15,7 +15,7 @@
 
 #define PI 3.14159265358979323846
 
-static double mesh_mass(sq_ctx *ctx, const sq_fem_mesh *mesh, const sq_material *mat)
+static double mesh_mass(sq_ctx *ctx, const sq_mesh *mesh, const sq_material *mat)
 {
     cholmod_common c;
     cholmod_start(&c);
@@ -45,16 +45,16 @@ static int contains(const char *text, const char *what) { return strstr(text, wh
 int main(void)
 {
     sq_ctx *ctx = sq_ctx_create();
-    sq_fem_model m;
+    sq_mesh_rotor m;
     memset(&m, 0, sizeof m);
     m.disc = (sq_disc){0.045, 0.133, 0.012, SQ_EDGE_FREE, SQ_EDGE_FREE, {1.2e11, 0.211, 7200}};
     const sq_material *mat = &m.disc.material;
     long nr = 3, nt = 20, nz = 2;
     double b = 0.045, a = 0.133, h = 0.012;
     for (int order = 1; order <= 2; order++) {
-        m.mesh = (sq_fem_mesh_options){nr, nt, nz, order};
-        sq_fem_mesh mesh;
-        SQ_CHECK_STATUS(sq_fem_mesh_build(ctx, &m, &mesh), SQ_OK, ctx);
+        m.mesh = (sq_mesh_options){nr, nt, nz, order};
+        sq_mesh mesh;
+        SQ_CHECK_STATUS(sq_mesh_rotor_build(ctx, &m, &mesh), SQ_OK, ctx);
         size_t corners = (size_t)((nr + 1) * (nz + 1) * nt);
         size_t mids = (size_t)(nr * (nz + 1) * nt + (nr + 1) * nz * nt + (nr + 1) * (nz + 1) * nt);
         SQ_CHECK(mesh.nnodes == corners + (order == 2 ? mids : 0), "lattice node count");
@@ -76,18 +76,18 @@ int main(void)
             worst = fmax(worst, dr);
         }
         SQ_CHECK(worst < 1e-15, "nodes on the true circles");
-        sq_fem_mesh_free(&mesh);
+        sq_mesh_free(&mesh);
     }
 
     /* Free-free: six rigid-body modes apart, then the elastic ones (first: n = 2 bending). */
-    m.mesh = (sq_fem_mesh_options){2, 16, 1, 2};
+    m.mesh = (sq_mesh_options){2, 16, 1, 2};
     {
-        sq_fem_mesh mesh;
+        sq_mesh mesh;
         sq_fem_modes modes;
         sq_fem_options opt;
         sq_fem_defaults(&opt);
         opt.count = 4;
-        SQ_CHECK_STATUS(sq_fem_mesh_build(ctx, &m, &mesh), SQ_OK, ctx);
+        SQ_CHECK_STATUS(sq_mesh_rotor_build(ctx, &m, &mesh), SQ_OK, ctx);
         SQ_CHECK_STATUS(sq_fem_modes_solve(ctx, &mesh, mat, &opt, &modes), SQ_OK, ctx);
         SQ_CHECK(modes.rigid_count == 6 && modes.count == 4, "six rigid modes set apart");
         for (size_t k = 0; k < modes.rigid_count; k++)
@@ -102,12 +102,12 @@ int main(void)
         SQ_CHECK_STATUS(sq_fem_modes_solve(ctx, &mesh, mat, &opt, &modes), SQ_ERR_INPUT, ctx);
         SQ_CHECK(contains(sq_ctx_last_error(ctx), "DOFs"), "message names the DOFs");
         sq_fem_modes_free(&modes);
-        sq_fem_mesh_free(&mesh);
+        sq_mesh_free(&mesh);
     }
 
     /* Bad input: counts, order, hat geometry; each names its key. */
     struct {
-        sq_fem_mesh_options mesh;
+        sq_mesh_options mesh;
         sq_hat hat;
         const char *key;
     } bad[] = {
@@ -123,18 +123,18 @@ int main(void)
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         m.mesh = bad[i].mesh;
         m.hat = bad[i].hat;
-        sq_fem_mesh mesh;
-        SQ_CHECK_STATUS(sq_fem_mesh_build(ctx, &m, &mesh), SQ_ERR_INPUT, ctx);
+        sq_mesh mesh;
+        SQ_CHECK_STATUS(sq_mesh_rotor_build(ctx, &m, &mesh), SQ_ERR_INPUT, ctx);
         SQ_CHECK(contains(sq_ctx_last_error(ctx), bad[i].key), bad[i].key);
-        sq_fem_mesh_free(&mesh);
+        sq_mesh_free(&mesh);
     }
     /* A hat mesh: clamped on its bolt circle or its flange face. */
     m.hat = (sq_hat){1, 0.006, 0.04, 0.008, 0.02, 0.03, SQ_HAT_CLAMP_BOLT_CIRCLE};
-    m.mesh = (sq_fem_mesh_options){2, 12, 1, 2};
+    m.mesh = (sq_mesh_options){2, 12, 1, 2};
     for (int clamp = 0; clamp < 2; clamp++) {
         m.hat.clamp = (sq_hat_clamp)clamp;
-        sq_fem_mesh mesh;
-        SQ_CHECK_STATUS(sq_fem_mesh_build(ctx, &m, &mesh), SQ_OK, ctx);
+        sq_mesh mesh;
+        SQ_CHECK_STATUS(sq_mesh_rotor_build(ctx, &m, &mesh), SQ_OK, ctx);
         size_t nfix = 0, wrong = 0;
         for (size_t n = 0; n < mesh.nnodes; n++) {
             if (!mesh.fixed[n])
@@ -147,9 +147,9 @@ int main(void)
                 wrong += fabs(z - 0.052) > 1e-12;
         }
         SQ_CHECK(nfix > 0 && wrong == 0, clamp ? "flange face clamped" : "bolt circle clamped");
-        sq_fem_mesh_free(&mesh);
+        sq_mesh_free(&mesh);
     }
-    sq_fem_mesh_free(NULL);
+    sq_mesh_free(NULL);
     sq_fem_modes_free(NULL);
     sq_ctx_free(ctx);
     SQ_TEST_DONE();

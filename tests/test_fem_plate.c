@@ -17,7 +17,7 @@
 
 int main(void)
 {
-    sq_fem_model m;
+    sq_mesh_rotor m;
     memset(&m, 0, sizeof m);
     m.disc = (sq_disc){0.05, 0.1, 0.002, SQ_EDGE_CLAMPED, SQ_EDGE_FREE, {2.1e11, 0.3, 7850}};
     const double lam2[NMODES] = {13.0243, 13.2898, 13.2898, 14.7038, 14.7038, 18.5620, 18.5620};
@@ -41,13 +41,13 @@ int main(void)
     sq_plate_modes_free(&exact);
     SQ_CHECK(k == NMODES, "analytic labels");
 
-    const sq_fem_mesh_options meshes[3] = {{2, 16, 1, 2}, {4, 32, 1, 2}, {8, 64, 2, 2}};
+    const sq_mesh_options meshes[3] = {{2, 16, 1, 2}, {4, 32, 1, 2}, {8, 64, 2, 2}};
     double err_prev[NMODES];
     for (int g = 0; g < 3; g++) {
         m.mesh = meshes[g];
-        sq_fem_mesh mesh;
+        sq_mesh mesh;
         sq_fem_modes modes;
-        SQ_CHECK_STATUS(sq_fem_mesh_build(ctx, &m, &mesh), SQ_OK, ctx);
+        SQ_CHECK_STATUS(sq_mesh_rotor_build(ctx, &m, &mesh), SQ_OK, ctx);
         sq_fem_options opt;
         sq_fem_defaults(&opt);
         opt.count = NMODES;
@@ -70,7 +70,7 @@ int main(void)
         }
         printf("\n");
         sq_fem_modes_free(&modes);
-        sq_fem_mesh_free(&mesh);
+        sq_mesh_free(&mesh);
     }
     sq_ctx_free(ctx);
     SQ_TEST_DONE();

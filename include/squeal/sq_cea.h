@@ -7,7 +7,6 @@
 #include <complex.h>
 #include <stddef.h>
 
-#include "sq_config.h"
 #include "sq_core.h"
 
 #ifdef __cplusplus
@@ -41,7 +40,7 @@ typedef struct {
     int *dof_of;           /* 3 x nnodes: equation of each node's x, y, z DOF, -1 when fixed;
                               NULL means equation = 3 node + component */
     unsigned char *body;   /* nnodes: 0 disc, 1 inner pad, 2 outer pad (NULL: unknown) */
-    void *disc_mesh;       /* disc-pad model: the disc's sq_fem_mesh (owned; its nodes are
+    void *disc_mesh;       /* disc-pad model: the disc's sq_mesh (owned; its nodes are
                               the first ones here), to classify the real modes; else NULL */
 } sq_cea_system;
 

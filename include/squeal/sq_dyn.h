@@ -4,7 +4,6 @@
 #define SQ_DYN_H
 
 #include <stddef.h>
-#include "sq_config.h"
 #include "sq_core.h"
 
 #ifdef __cplusplus

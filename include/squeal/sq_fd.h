@@ -6,7 +6,6 @@
 #define SQ_FD_H
 
 #include <stddef.h>
-#include "sq_config.h"
 #include "sq_core.h"
 #include "sq_plate.h"
 

@@ -1,1 +1,1 @@
-sq_module(cea DEPENDS core plot fem plate LIBS PkgConfig::LAPACKE PkgConfig::OPENBLAS sq_suitesparse PkgConfig::ARPACK)
+sq_module(cea DEPENDS core model mesh fem sparse plot LIBS sq_suitesparse PkgConfig::ARPACK PkgConfig::LAPACKE PkgConfig::OPENBLAS)

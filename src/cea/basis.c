@@ -8,7 +8,7 @@
 #include <cblas.h>
 
 #include "cea_impl.h"
-#include "squeal/sq_eigen.h"
+#include "squeal/sq_sparse.h"
 #include "squeal/sq_fem.h"
 
 void sq_cea_spmm(const cholmod_sparse *A, const double *X, size_t k, double *Y)
@@ -47,7 +47,7 @@ static void project(const cholmod_sparse *A, const double *Phi, size_t n, size_t
  * lattice classification): which disc modes the basis, and so a merging pair, is made of. */
 static sq_status classify(sq_ctx *ctx, const sq_cea_system *sys, sq_cea_result *r)
 {
-    const sq_fem_mesh *dm = sys->disc_mesh;
+    const sq_mesh *dm = sys->disc_mesh;
     double *u = sq_calloc(ctx, 3 * dm->nnodes, sizeof *u);
     r->basis_class = sq_calloc(ctx, 3 * r->nbasis, sizeof *r->basis_class);
     if (!u || !r->basis_class) {
@@ -83,27 +83,27 @@ sq_status sq_cea_basis(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *op
     cholmod_free_sparse(&Kt, cc);
     if (!Ks)
         return sq_error(ctx, SQ_ERR_NOMEM, "cea: out of memory forming the symmetric part of K");
-    sq_eigen_options eo;
-    sq_eigen_defaults(&eo);
+    sq_sparse_eigen_options eo;
+    sq_sparse_eigen_defaults(&eo);
     if (opt->basis_fmax_hz > 0) {
         eo.fmin_hz = 0;
         eo.fmax_hz = opt->basis_fmax_hz;
     } else if (opt->modes >= n) {
         /* every mode: a band that holds the whole spectrum (dense path) */
-        eo.method = SQ_EIGEN_DENSE;
+        eo.method = SQ_SPARSE_EIGEN_DENSE;
         eo.fmin_hz = 0;
         eo.fmax_hz = 1e300;
     } else {
         eo.count = opt->modes;
     }
-    sq_eigen_result eig;
-    sq_status st = sq_eigen_solve(ctx, Ks, sys->M, cc, &eo, &eig);
+    sq_sparse_eigen_result eig;
+    sq_status st = sq_sparse_eigen_solve(ctx, Ks, sys->M, cc, &eo, &eig);
     cholmod_free_sparse(&Ks, cc);
     if (st == SQ_OK && eig.count == 0)
         st = sq_error(ctx, SQ_ERR_INPUT, "cea: no real mode in the basis band (up to %g Hz)",
                       opt->basis_fmax_hz);
     if (st != SQ_OK) {
-        sq_eigen_result_free(&eig);
+        sq_sparse_eigen_result_free(&eig);
         return st;
     }
     size_t N = eig.count;
@@ -118,14 +118,14 @@ sq_status sq_cea_basis(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *op
     if (!r->basis_hz || !r->basis_residual || !work || !proj[0] || !proj[1] || !proj[2] ||
         !proj[3]) {
         free(work);
-        sq_eigen_result_free(&eig);
+        sq_sparse_eigen_result_free(&eig);
         return SQ_ERR_NOMEM;
     }
     for (size_t i = 0; i < N; i++) {
-        r->basis_hz[i] = sqrt(fmax(eig.omega2[i], 0)) / (2 * SQ_CEA_PI);
+        r->basis_hz[i] = sqrt(fmax(eig.omega2[i], 0)) / (2 * SQ_PI);
         r->basis_residual[i] = eig.residual ? eig.residual[i] : NAN;
     }
-    sq_eigen_result_free(&eig);
+    sq_sparse_eigen_result_free(&eig);
     if (sys->disc_mesh && classify(ctx, sys, r) != SQ_OK) {
         free(work);
         return SQ_ERR_NOMEM;

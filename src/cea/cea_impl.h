@@ -8,9 +8,6 @@
 
 #include "squeal/sq_cea.h"
 
-/* pi (M_PI is POSIX/XSI, not C11). */
-#define SQ_CEA_PI 3.14159265358979323846
-
 /* Dense column-major Y = A X for a CHOLMOD matrix A (n x n, stype 0) and X n x k. */
 void sq_cea_spmm(const cholmod_sparse *A, const double *X, size_t k, double *Y);
 
@@ -61,7 +58,7 @@ sq_status sq_cea_step_finish(sq_ctx *ctx, sq_cea_step *s, const sq_cea_options *
  * steps compare and shapes have a reproducible phase. */
 void sq_cea_normalise(double complex *v, size_t dim);
 
-#include "squeal/sq_mac.h" /* sq_mac: mode tracking by MAC */
+#include "squeal/sq_core.h" /* sq_mac: mode tracking by MAC */
 
 /* Give every mode of `cur` a track: the greedy maximum-MAC match to `prev` (a match below
  * mac_min starts a new track, numbered from *ntracks).  SQ_ERR_NOMEM leaves cur untracked. */
@@ -89,7 +86,7 @@ typedef struct {
 } sq_cea_pad;
 
 typedef struct {
-    sq_fem_model disc;         /* [disc], [material], [mesh] (and [hat]) */
+    sq_mesh_rotor disc;         /* [disc], [material], [mesh] (and [hat]) */
     sq_cea_pad pads[2];        /* inner (z = 0 side), outer (z = h side) */
     sq_material lining, backplate;
     double normal_stiffness;   /* contact penalty, N/m^3 (pressure per unit gap) */

@@ -5,7 +5,7 @@
 #include <string.h>
 
 #include "cea_impl.h"
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 
 void sq_cea_config_options(sq_config *cfg, sq_cea_options *opt, double default_mu_stop)
 {

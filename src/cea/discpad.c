@@ -181,7 +181,7 @@ static long lattice_index(const pad_mesh *p, long i, long j, long k)
     return (i * p->nJ + j) * p->nK + k;
 }
 
-static sq_status pad_mesh_build(sq_ctx *ctx, const sq_fem_mesh *dm, const sq_disc *d,
+static sq_status pad_mesh_build(sq_ctx *ctx, const sq_mesh *dm, const sq_disc *d,
                                 const sq_cea_pad *pad, pad_mesh *p)
 {
     memset(p, 0, sizeof *p);
@@ -261,7 +261,7 @@ static sq_status pad_mesh_build(sq_ctx *ctx, const sq_fem_mesh *dm, const sq_dis
                 int n = p->id[lattice_index(p, i, j, k)];
                 if (n < 0)
                     continue;
-                double t = 2 * SQ_CEA_PI * (double)(p->K0 + k) / (double)dm->ring_nt;
+                double t = 2 * SQ_PI * (double)(p->K0 + k) / (double)dm->ring_nt;
                 p->xyz[3 * n] = r * cos(t);
                 p->xyz[3 * n + 1] = r * sin(t);
                 p->xyz[3 * n + 2] = z;
@@ -286,7 +286,7 @@ static sq_status pad_mesh_build(sq_ctx *ctx, const sq_fem_mesh *dm, const sq_dis
 typedef struct {
     sq_ctx *ctx;         /* for the lists' allocations */
     coo K, M, C, F;
-    const sq_fem_mesh *dm;
+    const sq_mesh *dm;
     const int *ddof;     /* disc equations (3 per node, -1 fixed) */
     int q;
     int ok;              /* 0 after an allocation failure */
@@ -333,7 +333,7 @@ static void face_offsets(int q, int a, long *du, long *dv)
 static void contact(builder *b, const sq_cea_discpad *m, const sq_cea_pad *pad,
                     const pad_mesh *p, double *patch_area)
 {
-    const sq_fem_mesh *dm = b->dm;
+    const sq_mesh *dm = b->dm;
     int q = b->q, nf = q == 1 ? 4 : 8;
     long iz = pad->side > 0 ? (long)dm->ring_nz - 1 : 0;
     double kn = m->normal_stiffness, cs = m->pressure * m->friction_slope, side = pad->side;
@@ -481,7 +481,7 @@ static sq_status pad_elements(sq_ctx *ctx, builder *b, const sq_cea_discpad *m,
 }
 
 /* Geometry of the whole model (disc and pads) for mode-shape output. */
-static sq_status geometry(sq_ctx *ctx, sq_cea_system *sys, const sq_fem_mesh *dm,
+static sq_status geometry(sq_ctx *ctx, sq_cea_system *sys, const sq_mesh *dm,
                           const int *ddof, const pad_mesh *pads, const sq_cea_pad *const *which,
                           int npads)
 {
@@ -519,7 +519,7 @@ sq_status sq_cea_discpad_build(sq_ctx *ctx, const sq_cea_discpad *m, sq_cea_syst
 {
     *out = NULL;
     sq_cea_system *sys = NULL;
-    sq_fem_mesh dm;
+    sq_mesh dm;
     sq_fem_system fs;
     memset(&fs, 0, sizeof fs);
     pad_mesh pads[2];
@@ -533,7 +533,7 @@ sq_status sq_cea_discpad_build(sq_ctx *ctx, const sq_cea_discpad *m, sq_cea_syst
     if (st != SQ_OK)
         return st;
     cholmod_common *cc = sys->cc;
-    st = sq_fem_mesh_build(ctx, &m->disc, &dm);
+    st = sq_mesh_rotor_build(ctx, &m->disc, &dm);
     if (st != SQ_OK) {
         sq_cea_system_free(sys);
         return st;
@@ -614,7 +614,7 @@ sq_status sq_cea_discpad_build(sq_ctx *ctx, const sq_cea_discpad *m, sq_cea_syst
     for (int i = 0; i < 2; i++)
         pad_mesh_free(&pads[i]);
     sq_fem_system_free(&fs, cc);
-    sq_fem_mesh_free(&dm);
+    sq_mesh_free(&dm);
     if (st != SQ_OK) {
         sq_cea_system_free(sys);
         return st;

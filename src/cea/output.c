@@ -7,7 +7,7 @@
 
 #include "cea_impl.h"
 #include "squeal/sq_fem.h"
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 #include "squeal/sq_plot.h"
 
 static sq_status write_table(sq_ctx *ctx, const char *dir, const char *name,

@@ -15,7 +15,7 @@ void sq_cea_mode_fill(sq_cea_mode *m, double sigma, double omega, double stabili
     double mag = hypot(sigma, omega);
     m->sigma = sigma;
     m->omega = omega;
-    m->frequency_hz = omega / (2 * SQ_CEA_PI);
+    m->frequency_hz = omega / (2 * SQ_PI);
     m->damping_ratio = mag > 0 ? -sigma / mag : NAN;
     m->effective_damping = omega > 0 ? -2 * sigma / omega : NAN;
     m->unstable = sigma > stability_tol * mag;

@@ -38,7 +38,7 @@ void sq_cea_system_free(sq_cea_system *sys)
     free(sys->cells);
     free(sys->dof_of);
     free(sys->body);
-    sq_fem_mesh_free(sys->disc_mesh);
+    sq_mesh_free(sys->disc_mesh);
     free(sys->disc_mesh);
     free(sys);
 }

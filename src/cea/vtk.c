@@ -5,7 +5,7 @@
 #include <stdlib.h>
 
 #include "cea_impl.h"
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 
 /* The step of largest instability index (the most unstable state in the sweep). */
 static size_t worst_step(const sq_cea_result *r)
@@ -70,11 +70,11 @@ sq_status sq_cea_write_vtk(sq_ctx *ctx, const char *path, const sq_cea_system *s
             continue;
         st = sq_cea_mode_shape(ctx, r, k, j, shape);
         for (int p = 0; p < phases && st == SQ_OK; p++) {
-            double ph = 2 * SQ_CEA_PI * p / phases;
+            double ph = 2 * SQ_PI * p / phases;
             double complex rot = cexp(I * ph);
             fprintf(f, "<DataArray type=\"Float64\" Name=\"track%zu_%.1fHz_mu%.4g_phase%03d\" "
                        "NumberOfComponents=\"3\" format=\"ascii\">\n",
-                    m->track, m->frequency_hz, s->mu, (int)lround(ph * 180 / SQ_CEA_PI));
+                    m->track, m->frequency_hz, s->mu, (int)lround(ph * 180 / SQ_PI));
             for (size_t i = 0; i < nn; i++) {
                 for (int c = 0; c < 3; c++) {
                     long e = sys->dof_of ? sys->dof_of[3 * i + c] : (long)(3 * i + c);

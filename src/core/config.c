@@ -9,7 +9,7 @@
 #include <string.h>
 
 #include "config_impl.h"
-#include "squeal/sq_config.h"
+#include "squeal/sq_core.h"
 
 static char *trimmed_copy(const char *s)
 {

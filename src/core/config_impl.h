@@ -3,7 +3,7 @@
 #define SQ_CONFIG_IMPL_H
 
 #include <stdarg.h>
-#include "squeal/sq_config.h"
+#include "squeal/sq_core.h"
 
 typedef struct {
     char *section, *key, *value;

@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 
 void sq_csv_free(sq_csv *csv)
 {

@@ -9,7 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 
 char *sq_path_join(const char *dir, const char *name)
 {

@@ -1,5 +1,5 @@
 /* mac.c: modal assurance criterion (Allemang and Brown, Proc. 1st IMAC, 1982). */
-#include "squeal/sq_mac.h"
+#include "squeal/sq_core.h"
 
 double sq_mac(const double complex *a, const double complex *b, size_t n)
 {

@@ -80,12 +80,12 @@ static sq_status spectrum(sq_ctx *ctx, sq_dyn_result *r, size_t i0, size_t i1, d
     r->nfreq = nf;
     double wsum = 0;
     for (size_t i = 0; i < L; i++)
-        wsum += 0.5 - 0.5 * cos(2 * M_PI * (double)i / (double)L);
+        wsum += 0.5 - 0.5 * cos(2 * SQ_PI * (double)i / (double)L);
     for (size_t k = 0; k < nf; k++)
         r->freq[k] = (double)k / ((double)L * dt);
     for (size_t j = 0; j < n; j++) {
         for (size_t i = 0; i < L; i++) {
-            double w = 0.5 - 0.5 * cos(2 * M_PI * (double)i / (double)L);
+            double w = 0.5 - 0.5 * cos(2 * SQ_PI * (double)i / (double)L);
             in[i] = w * (r->x[(i0 + i) * n + j] - r->offset[j]);
         }
         fftw_execute(plan);

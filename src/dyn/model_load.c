@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "dyn_impl.h"
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 
 /* Split a list value ("x1 x2", "x1=0, x1'=0") into at most max tokens, in place. */
 static size_t tokens(char *s, char **tok, size_t max)

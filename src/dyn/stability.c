@@ -206,7 +206,7 @@ sq_status sq_dyn_stability(sq_ctx *ctx, const sq_dyn_model *m, sq_dyn_stability_
         double mod = hypot(wr[k], wi[k]);
         e->real = wr[k];
         e->imag = wi[k];
-        e->frequency_hz = wi[k] / (2 * M_PI);
+        e->frequency_hz = wi[k] / (2 * SQ_PI);
         e->damping_ratio = mod > 0 ? -wr[k] / mod : 0;
     }
     qsort(r->eig, r->neig, sizeof *r->eig, cmp_eig);

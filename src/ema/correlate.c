@@ -9,9 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 #include "ema_impl.h"
-#include "squeal/sq_mac.h"
 
 void sq_ema_mode_set_free(sq_ema_mode_set *set)
 {

@@ -7,8 +7,6 @@
 
 #include "squeal/sq_ema.h"
 
-#define EMA_PI 3.14159265358979323846
-#define EMA_TWO_PI (2.0 * EMA_PI)
 
 /* (j omega)^p, the factor from receptance to the data's quantity (p = sq_ema_quantity). */
 static inline double complex ema_jw_pow(double omega, int p)

@@ -41,7 +41,7 @@ sq_status sq_ema_plot_frf(sq_ctx *ctx, const char *prefix, const sq_ema_frf *frf
         for (size_t k = 0; k < nf; k++) {
             double complex h = frf->h[c * nf + k];
             mag[c * nf + k] = fmax(cabs(h), 1e-30);
-            ph[c * nf + k] = carg(h) * 180.0 / EMA_PI;
+            ph[c * nf + k] = carg(h) * 180.0 / SQ_PI;
         }
     const char *names[3] = {"_magnitude.png", "_phase.png", "_coherence.png"};
     for (int plot = 0; !st && plot < (coherence ? 3 : 2); plot++) {

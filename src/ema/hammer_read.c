@@ -3,7 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 #include "ema_impl.h"
 
 void sq_ema_hammer_free(sq_ema_hammer *rec)

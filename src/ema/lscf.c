@@ -10,7 +10,7 @@
 #include <string.h>
 
 #include "ema_impl.h"
-#include "squeal/sq_mac.h"
+#include "squeal/sq_core.h"
 
 void sq_ema_lscf_defaults(sq_ema_lscf_options *opt)
 {
@@ -73,7 +73,7 @@ static sq_status lags_build(sq_ctx *ctx, const sq_ema_frf *frf, double dt, int n
         L->scale[c] = e > 0 ? 1.0 / e : 1.0;
     }
     for (size_t k = 0; k < frf->nf; k++) {
-        double a = EMA_TWO_PI * frf->freq[k] * dt;
+        double a = (2 * SQ_PI) * frf->freq[k] * dt;
         for (size_t d = 0; d < nl; d++) {
             double lag = (double)d - n;
             double complex e = cexp(I * a * lag);
@@ -231,7 +231,7 @@ sq_status sq_ema_lscf(sq_ctx *ctx, const sq_ema_frf *frf, const sq_ema_lscf_opti
         size_t here0 = nc;
         for (int i = 0; i < m; i++) {
             double complex lam = clog(z[i]) / dt;
-            double wn = cabs(lam), f = wn / EMA_TWO_PI, zeta = -creal(lam) / wn;
+            double wn = cabs(lam), f = wn / (2 * SQ_PI), zeta = -creal(lam) / wn;
             if (!(cimag(lam) > 0) || f < flo || f > fhi || !(zeta > 0) || zeta >= opt->zeta_max)
                 continue;
             if (nc == cap) {

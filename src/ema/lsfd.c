@@ -41,20 +41,20 @@ void sq_ema_mpc(const double complex *v, size_t n, double *mpc, double *mpd_deg)
         double a = cabs(v[i]);
         if (a == 0)
             continue;
-        double d = fmod(fabs(carg(v[i]) - theta0), EMA_PI); /* a line has two directions */
-        if (d > EMA_PI / 2)
-            d = EMA_PI - d;
+        double d = fmod(fabs(carg(v[i]) - theta0), SQ_PI); /* a line has two directions */
+        if (d > SQ_PI / 2)
+            d = SQ_PI - d;
         dsum += a * d;
         wsum += a;
     }
-    *mpd_deg = wsum > 0 ? dsum / wsum * 180.0 / EMA_PI : 0.0;
+    *mpd_deg = wsum > 0 ? dsum / wsum * 180.0 / SQ_PI : 0.0;
 }
 
 /* The basis of one frequency: 2 per mode, then lower and upper residual. */
 static void basis(const sq_ema_frf *frf, const double complex *lam, size_t nm, double f,
                   double complex *g)
 {
-    double w = EMA_TWO_PI * f;
+    double w = (2 * SQ_PI) * f;
     double complex jw = I * w, q = ema_jw_pow(w, (int)frf->quantity);
     for (size_t m = 0; m < nm; m++) {
         double complex a = q / (jw - lam[m]), b = q / (jw - conj(lam[m]));
@@ -113,7 +113,7 @@ sq_status sq_ema_lsfd(sq_ctx *ctx, const sq_ema_frf *frf, const sq_ema_pole *pol
             st = SQ_ERR_NOMEM;
         lam[m] = md->lambda = poles[m].lambda;
         double wn = cabs(lam[m]);
-        md->freq_hz = wn / EMA_TWO_PI;
+        md->freq_hz = wn / (2 * SQ_PI);
         /* The exponential window adds -1/tau to every pole's real part (Fladung & Rost,
          * "Application and correction of the exponential window", MSSP 11 (1997)). */
         double sigma = creal(lam[m]) + (frf->exp_tau > 0 ? 1.0 / frf->exp_tau : 0.0);

@@ -81,7 +81,7 @@ sq_status sq_ema_circle_fit(sq_ctx *ctx, const sq_ema_frf *frf, size_t ch, doubl
     if (!y)
         return SQ_ERR_NOMEM;
     for (size_t k = 0; k < nf; k++) {
-        double w = EMA_TWO_PI * frf->freq[k];
+        double w = (2 * SQ_PI) * frf->freq[k];
         y[k] = w > 0 ? h[k] * ema_jw_pow(w, 1) / ema_jw_pow(w, (int)frf->quantity) : 0;
     }
     double best = -1;
@@ -124,11 +124,11 @@ sq_status sq_ema_circle_fit(sq_ctx *ctx, const sq_ema_frf *frf, size_t ch, doubl
     for (size_t i = 0; i < np; i++) {
         th[i] = carg(y[lo + i] - c);
         if (i > 0)
-            while (th[i] - th[i - 1] > EMA_PI)
-                th[i] -= 2 * EMA_PI;
+            while (th[i] - th[i - 1] > SQ_PI)
+                th[i] -= 2 * SQ_PI;
         if (i > 0)
-            while (th[i] - th[i - 1] < -EMA_PI)
-                th[i] += 2 * EMA_PI;
+            while (th[i] - th[i - 1] < -SQ_PI)
+                th[i] += 2 * SQ_PI;
     }
     /* Natural frequency: largest angle sweep per unit frequency, refined by a parabola. */
     size_t im = 0;
@@ -150,18 +150,18 @@ sq_status sq_ema_circle_fit(sq_ctx *ctx, const sq_ema_frf *frf, size_t ch, doubl
         j++;
     double t = (fm - frf->freq[lo + j]) / (frf->freq[lo + j + 1] - frf->freq[lo + j]);
     double thn = th[j] + t * (th[j + 1] - th[j]);
-    double wn = EMA_TWO_PI * fm, zsum = 0;
+    double wn = (2 * SQ_PI) * fm, zsum = 0;
     int nz = 0;
     for (size_t a = 0; a < np; a++) {
-        double wa = EMA_TWO_PI * frf->freq[lo + a];
+        double wa = (2 * SQ_PI) * frf->freq[lo + a];
         if (wa >= wn)
             continue;
         for (size_t bb = 0; bb < np; bb++) {
-            double wb = EMA_TWO_PI * frf->freq[lo + bb];
+            double wb = (2 * SQ_PI) * frf->freq[lo + bb];
             if (wb <= wn)
                 continue;
             double ga = fabs(th[a] - thn), gb = fabs(th[bb] - thn);
-            if (ga >= EMA_PI * 0.9 || gb >= EMA_PI * 0.9)
+            if (ga >= SQ_PI * 0.9 || gb >= SQ_PI * 0.9)
                 continue;
             zsum += (wb * wb - wa * wa) / (2 * wn * (wa * tan(ga / 2) + wb * tan(gb / 2)));
             nz++;

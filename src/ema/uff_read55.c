@@ -43,7 +43,7 @@ sq_status uff_read55(uff_scan *s, sq_uff_file *f)
         return st;
     sq_uff_shape sh = {0};
     if (analysis == 2) {
-        double w = EMA_TWO_PI * reals[0], z = reals[2];
+        double w = (2 * SQ_PI) * reals[0], z = reals[2];
         sh.lambda = -z * w + I * w * sqrt(fmax(0.0, 1 - z * z));
     } else if (analysis == 3) {
         sh.lambda = reals[0] + I * reals[1];

@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 #include "uff_impl.h"
 
 static void put_e(FILE *fp, int w, int d, double v)

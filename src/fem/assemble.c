@@ -47,7 +47,7 @@ static int find_node(const int *adj, int lo, int hi, int A)
 
 /* Node B's free neighbours A <= B (the upper triangle), sorted: adj[adj_p[B]..adj_p[B+1]),
  * B itself last.  n2e_p/n2e: the elements of each node. */
-static sq_status node_graph(sq_ctx *ctx, const sq_fem_mesh *mesh, const int *n2e_p,
+static sq_status node_graph(sq_ctx *ctx, const sq_mesh *mesh, const int *n2e_p,
                             const int *n2e, int *mark, int *adj_p, int **adj_out)
 {
     size_t nn = mesh->nnodes;
@@ -91,7 +91,7 @@ static sq_status node_graph(sq_ctx *ctx, const sq_fem_mesh *mesh, const int *n2e
 
 /* Column patterns from the node graph: K's column (B, c) holds rows (A, 0..2) of every
  * neighbour A < B, then (B, 0..c); M's holds (A, c) and (B, c). */
-static sq_status patterns(sq_ctx *ctx, const sq_fem_mesh *mesh, const int *adj_p,
+static sq_status patterns(sq_ctx *ctx, const sq_mesh *mesh, const int *adj_p,
                           const int *adj, cholmod_common *cc, sq_fem_system *out)
 {
     size_t nn = mesh->nnodes, ndof = out->ndof, nnzk = 0, nnzm = 0;
@@ -135,7 +135,7 @@ static sq_status patterns(sq_ctx *ctx, const sq_fem_mesh *mesh, const int *adj_p
  * colour by colour, colour c being order[start[c]..start[c+1]).  *ncolors = 0 when 64
  * colours do not suffice (then one thread scatters everything in mesh order). */
 enum { MAX_COLORS = 64 };
-static sq_status color_elements(sq_ctx *ctx, const sq_fem_mesh *mesh, const int *n2e_p,
+static sq_status color_elements(sq_ctx *ctx, const sq_mesh *mesh, const int *n2e_p,
                                 const int *n2e, int *order, int *start, int *ncolors)
 {
     size_t ne = mesh->nelems;
@@ -179,7 +179,7 @@ static sq_status color_elements(sq_ctx *ctx, const sq_fem_mesh *mesh, const int 
     return SQ_OK;
 }
 
-sq_status sq_fem_assemble(sq_ctx *ctx, const sq_fem_mesh *mesh, const sq_material *mat,
+sq_status sq_fem_assemble(sq_ctx *ctx, const sq_mesh *mesh, const sq_material *mat,
                           cholmod_common *cc, sq_fem_system *out)
 {
     memset(out, 0, sizeof *out);

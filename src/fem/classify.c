@@ -16,12 +16,12 @@ const char *const sq_fem_family_names[] = {"out_of_plane", "in_plane_radial",
 
 /* Through-thickness mean of one cylindrical component (0 r, 1 theta, 2 z) on the corner
  * lines: out[ir' * nt + it] for corner radii ir' = 0.. (returns their count). */
-static size_t ring_component(const sq_fem_mesh *m, const double *u, int comp, double *out)
+static size_t ring_component(const sq_mesh *m, const double *u, int comp, double *out)
 {
     size_t q = (size_t)m->order, nt = m->ring_nt, nr = 0;
     for (size_t ir = 0; ir < m->ring_nr; ir += q, nr++)
         for (size_t it = 0; it < nt; it++) {
-            double t = SQ_TWO_PI * (double)it / (double)nt, sum = 0;
+            double t = (2 * SQ_PI) * (double)it / (double)nt, sum = 0;
             int cnt = 0;
             for (size_t iz = 0; iz < m->ring_nz; iz += q) {
                 int n = m->ring_node[(ir * m->ring_nz + iz) * nt + it];
@@ -39,19 +39,19 @@ static size_t ring_component(const sq_fem_mesh *m, const double *u, int comp, do
     return nr;
 }
 
-void sq_fem_ring_field(const sq_fem_mesh *mesh, const double *u, size_t *nr, size_t *nt,
+void sq_fem_ring_field(const sq_mesh *mesh, const double *u, size_t *nr, size_t *nt,
                        double *value)
 {
     *nt = mesh->ring_nt;
     *nr = ring_component(mesh, u, 2, value);
 }
 
-void sq_fem_classify(const sq_fem_mesh *m, const double *u, sq_fem_mode *mode)
+void sq_fem_classify(const sq_mesh *m, const double *u, sq_fem_mode *mode)
 {
     sq_fem_classify_ctx(NULL, m, u, mode);
 }
 
-sq_status sq_fem_classify_ctx(sq_ctx *ctx, const sq_fem_mesh *m, const double *u,
+sq_status sq_fem_classify_ctx(sq_ctx *ctx, const sq_mesh *m, const double *u,
                               sq_fem_mode *mode)
 {
     size_t nt = m->ring_nt, nrmax = m->ring_nr;

@@ -7,18 +7,10 @@
 
 #include "fem_impl.h"
 
-/* Natural coordinates of the nodes, CalculiX/Abaqus order. */
-static const signed char NODE20[20][3] = {
-    {-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}, {-1, -1, 1}, {1, -1, 1}, {1, 1, 1},
-    {-1, 1, 1},   {0, -1, -1}, {1, 0, -1}, {0, 1, -1},  {-1, 0, -1}, {0, -1, 1}, {1, 0, 1},
-    {0, 1, 1},    {-1, 0, 1},  {-1, -1, 0}, {1, -1, 0}, {1, 1, 0},   {-1, 1, 0}};
-
-const signed char (*sq_fem_natural_nodes(void))[3] { return NODE20; }
-
 void sq_fem_shape(int nn, const double xi[3], double *N, double (*dN)[3])
 {
     for (int a = 0; a < nn; a++) {
-        const signed char *c = NODE20[a];
+        const signed char *c = sq_mesh_hex_nodes()[a];
         double s[3], ds[3]; /* the 1-D factor in each direction and its derivative */
         if (nn == 8) {
             for (int k = 0; k < 3; k++) {

@@ -4,7 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 #include "fem_impl.h"
 
 /* ccx reads at most 20 characters a number: the most digits that fit. */
@@ -18,7 +18,7 @@ static const char *num(char *buf, double v)
     return buf;
 }
 
-sq_status sq_fem_write_inp(sq_ctx *ctx, const char *path, const sq_fem_mesh *mesh,
+sq_status sq_fem_write_inp(sq_ctx *ctx, const char *path, const sq_mesh *mesh,
                            const sq_material *mat, size_t nmodes)
 {
     sq_output o;

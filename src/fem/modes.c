@@ -40,7 +40,7 @@ static void keep_band(sq_fem_modes *out, size_t nd, double fmin, double fmax)
     out->count = b - a;
 }
 
-sq_status sq_fem_modes_solve(sq_ctx *ctx, const sq_fem_mesh *mesh, const sq_material *mat,
+sq_status sq_fem_modes_solve(sq_ctx *ctx, const sq_mesh *mesh, const sq_material *mat,
                              const sq_fem_options *opt, sq_fem_modes *out)
 {
     memset(out, 0, sizeof *out);
@@ -48,7 +48,7 @@ sq_status sq_fem_modes_solve(sq_ctx *ctx, const sq_fem_mesh *mesh, const sq_mate
     cholmod_start(&cc);
     cc.print = 0;
     sq_fem_system sys = {0};
-    sq_eigen_result er = {0};
+    sq_sparse_eigen_result er = {0};
     sq_status st = sq_progress(ctx, 0, "assembly");
     if (st == SQ_OK)
         st = sq_fem_assemble(ctx, mesh, mat, &cc, &sys);
@@ -60,8 +60,8 @@ sq_status sq_fem_modes_solve(sq_ctx *ctx, const sq_fem_mesh *mesh, const sq_mate
     size_t nrigid = nfixed == 0 ? 6 : 0;
     out->nnodes = mesh->nnodes;
     out->dofs = sys.ndof;
-    sq_eigen_options eo;
-    sq_eigen_defaults(&eo);
+    sq_sparse_eigen_options eo;
+    sq_sparse_eigen_defaults(&eo);
     eo.tol = opt->tol;
     if (opt->fmax_hz > 0 && opt->count == 0) {
         eo.fmin_hz = opt->fmin_hz;
@@ -78,7 +78,7 @@ sq_status sq_fem_modes_solve(sq_ctx *ctx, const sq_fem_mesh *mesh, const sq_mate
     }
     st = sq_progress(ctx, 0.2, "eigensolution");
     if (st == SQ_OK)
-        st = sq_eigen_solve(ctx, sys.K, sys.M, &cc, &eo, &er);
+        st = sq_sparse_eigen_solve(ctx, sys.K, sys.M, &cc, &eo, &er);
     if (st != SQ_OK && st != SQ_ERR_NOCONV)
         goto done;
     /* The rigid-body pairs of a free-free rotor are the lowest six (their frequencies are
@@ -104,7 +104,7 @@ sq_status sq_fem_modes_solve(sq_ctx *ctx, const sq_fem_mesh *mesh, const sq_mate
         const double *x = er.vectors + k * er.n;
         for (size_t i = 0; i < nd; i++)
             u[i] = sys.dof[i] >= 0 ? x[sys.dof[i]] : 0;
-        md->frequency_hz = sqrt(fmax(er.omega2[k], 0)) / SQ_TWO_PI;
+        md->frequency_hz = sqrt(fmax(er.omega2[k], 0)) / (2 * SQ_PI);
         md->residual = er.residual[k];
         sq_status cs = sq_fem_classify_ctx(ctx, mesh, u, md);
         if (cs != SQ_OK) {
@@ -117,7 +117,7 @@ sq_status sq_fem_modes_solve(sq_ctx *ctx, const sq_fem_mesh *mesh, const sq_mate
     if (opt->fmax_hz > 0 && opt->count > 0)
         keep_band(out, nd, opt->fmin_hz, opt->fmax_hz);
 done:
-    sq_eigen_result_free(&er);
+    sq_sparse_eigen_result_free(&er);
     sq_fem_system_free(&sys, &cc);
     cholmod_finish(&cc);
     if (st != SQ_OK && st != SQ_ERR_NOCONV) {

@@ -3,7 +3,7 @@
  * whose node order is CalculiX's), one point vector field per mode, for ParaView. */
 #include <stdio.h>
 
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 #include "fem_impl.h"
 
 static void field(FILE *f, const char *name, const double *u, size_t nn)
@@ -15,7 +15,7 @@ static void field(FILE *f, const char *name, const double *u, size_t nn)
     fprintf(f, "</DataArray>\n");
 }
 
-sq_status sq_fem_write_vtu(sq_ctx *ctx, const char *path, const sq_fem_mesh *mesh,
+sq_status sq_fem_write_vtu(sq_ctx *ctx, const char *path, const sq_mesh *mesh,
                            const sq_fem_modes *modes)
 {
     sq_output o;

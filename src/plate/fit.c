@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 #include "squeal/sq_plate.h"
 
 void sq_fit_result_free(sq_fit_result *r)

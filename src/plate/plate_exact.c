@@ -260,7 +260,7 @@ static sq_status roots_for_n(sq_ctx *ctx, det_problem *p, double lam_lo, double 
 {
     const sq_disc *d = p->disc;
     double width = d->outer_radius / (d->outer_radius - d->inner_radius);
-    double step = fmin(0.05, 0.01 * M_PI * width); /* ~100 samples per root spacing */
+    double step = fmin(0.05, 0.01 * SQ_PI * width); /* ~100 samples per root spacing */
     double x0 = lam_lo, f0 = det_at(x0, p);
     double xm = x0, fm = f0; /* previous sample, for local minima of |det| */
     for (double x1 = x0 + step; x0 < lam_hi; x1 += step) {

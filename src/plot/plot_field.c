@@ -55,7 +55,7 @@ static void annulus_panel(double r_inner, double r_outer, size_t nr, size_t nthe
     for (size_t i = 0; i < nr; i++) {
         double r = nr > 1 ? r_inner + (r_outer - r_inner) * i / (nr - 1) : r_outer;
         for (size_t j = 0; j <= ntheta; j++) {
-            double t = 2 * M_PI * j / ntheta;
+            double t = 2 * SQ_PI * j / ntheta;
             grid->xg[i][j] = r * cos(t);
             grid->yg[i][j] = r * sin(t);
             z[i][j] = value[i * ntheta + (j % ntheta)];
@@ -73,8 +73,8 @@ static void annulus_panel(double r_inner, double r_outer, size_t nr, size_t nthe
         if (r <= 0)
             continue;
         for (int k = 0; k <= 180; k++) {
-            cx[k] = r * cos(2 * M_PI * k / 180);
-            cy[k] = r * sin(2 * M_PI * k / 180);
+            cx[k] = r * cos(2 * SQ_PI * k / 180);
+            cy[k] = r * sin(2 * SQ_PI * k / 180);
         }
         plcol0(15);
         plline(181, cx, cy);

@@ -4,7 +4,7 @@
 
 #include <stdlib.h>
 
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 #include "squeal/sq_plot.h"
 
 /* Start a stream of nx x ny sub-pages writing to a temporary name of path. */

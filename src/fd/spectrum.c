@@ -1,4 +1,4 @@
-/* fd_spectrum.c: amplitude spectrum of a probe history (FFTW r2c, Hann window with its
+/* spectrum.c: amplitude spectrum of a probe history (FFTW r2c, Hann window with its
  * coherent gain 1/2 undone) and its peaks, refined by a parabola through the log amplitudes
  * (Smith, Spectral Audio Signal Processing, 2011, "Quadratic interpolation of spectral peaks"). */
 #include <fftw3.h>
@@ -27,7 +27,7 @@ sq_status sq_fd_spectrum(sq_ctx *ctx, const double *x, size_t n, double dt, doub
         mean += x[k];
     mean /= (double)n;
     for (size_t k = 0; k < n; k++) {
-        double hann = 0.5 - 0.5 * cos(2 * M_PI * (double)k / (double)n);
+        double hann = 0.5 - 0.5 * cos(2 * SQ_PI * (double)k / (double)n);
         in[k] = (x[k] - mean) * hann;
     }
     fftw_execute(plan);

@@ -1,4 +1,4 @@
-/* fd_stencil.c: the polar biharmonic lap_h(lap_h w) by central differences, with ghost nodes
+/* stencil.c: the polar biharmonic lap_h(lap_h w) by central differences, with ghost nodes
  * for clamped and simply supported edges (Timoshenko & Woinowsky-Krieger, Theory of Plates and
  * Shells, 1959, sec. 62) and, with a free edge, as the Hessian of a discrete form of the plate's
  * strain energy (Leissa, Vibration of Plates, NASA SP-160, 1969, ch. 1): derivation in

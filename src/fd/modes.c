@@ -1,4 +1,4 @@
-/* fd_modes.c: natural modes of the finite-difference plate.  The operator is block
+/* modes.c: natural modes of the finite-difference plate.  The operator is block
  * circulant in theta, so its spectrum is exactly the union over harmonics n of the spectra
  * of the radial blocks B_n = sum_p s_n^p radial[p] (docs/theory-fd.md); each small dense
  * (non-symmetric: the free-edge ghosts) block goes to LAPACK dgeev. */
@@ -87,7 +87,7 @@ static void fill_mode(const sq_fd_model *m, const cand *c, sq_plate_mode *md)
     double lam = c->lambda > 0 ? c->lambda : 0;
     double a = m->disc.outer_radius;
     md->lambda2 = a * a * sqrt(lam);
-    md->frequency_hz = sqrt(m->rigidity * lam / m->mass) / (2 * M_PI);
+    md->frequency_hz = sqrt(m->rigidity * lam / m->mass) / (2 * SQ_PI);
     md->nodal_diameters = c->n;
     md->nodal_circles = c->s;
     md->multiplicity = (c->n == 0 || 2 * c->n == (int)m->nt) ? 1 : 2;
@@ -136,7 +136,7 @@ sq_status sq_fd_modes(sq_ctx *ctx, const sq_fd_model *m, const sq_plate_options 
         qsort(cs, nc, sizeof *cs, cand_cmp);
         size_t keep = nc;
         if (opt->fmax_hz > 0) {
-            double lcut = pow(2 * M_PI * opt->fmax_hz, 2) * m->mass / m->rigidity;
+            double lcut = pow(2 * SQ_PI * opt->fmax_hz, 2) * m->mass / m->rigidity;
             keep = 0;
             while (keep < nc && cs[keep].lambda <= lcut)
                 keep++;

@@ -1,4 +1,4 @@
-/* test_plate_fd_blocked.c: the temporally blocked explicit scheme (several steps per radial
+/* test_fd_blocked.c: the temporally blocked explicit scheme (several steps per radial
  * sweep, threads sharing skewed column ranges) against the plain step one at a time
  * (sq_fd_respond_levels with levels = 1, itself checked physically in
  * test_plate_fd_response.c): probes, snapshots, largest |w| and the overflow report agree to a

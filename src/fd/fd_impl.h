@@ -4,9 +4,6 @@
 
 #include "squeal/sq_fd.h"
 
-#ifndef M_PI /* strict C11 does not define it */
-#define M_PI 3.14159265358979323846
-#endif
 
 /* Radial stencils with coefficients polynomial in s, the symbol of the theta second
  * difference: builds model->radial[0..2] from the ghost-node boundary conditions. */

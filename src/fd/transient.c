@@ -1,4 +1,4 @@
-/* fd_transient.c: forced response of the FD plate rho h w_tt + c w_t + D A w = p(t) from
+/* transient.c: forced response of the FD plate rho h w_tt + c w_t + D A w = p(t) from
  * rest, by the explicit central difference (stable for dt <= 2 / omega_max) or Newmark's
  * average acceleration (beta = 1/4, gamma = 1/2, unconditionally stable); Hughes, The Finite
  * Element Method, 1987, sec. 9.1-9.3. */
@@ -35,9 +35,9 @@ double sq_fd_load_force(const sq_fd_load *l, double t)
     case SQ_FD_STEP:
         return u >= 0 ? l->magnitude : 0;
     case SQ_FD_HARMONIC:
-        return u >= 0 ? l->magnitude * sin(2 * M_PI * l->frequency_hz * u) : 0;
+        return u >= 0 ? l->magnitude * sin(2 * SQ_PI * l->frequency_hz * u) : 0;
     case SQ_FD_HALF_SINE:
-        return (u >= 0 && u <= l->width) ? l->magnitude * sin(M_PI * u / l->width) : 0;
+        return (u >= 0 && u <= l->width) ? l->magnitude * sin(SQ_PI * u / l->width) : 0;
     case SQ_FD_TABLE: {
         size_t n = l->table_n;
         if (n == 0 || t < l->table_t[0] || t > l->table_t[n - 1])

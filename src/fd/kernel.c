@@ -1,4 +1,4 @@
-/* fd_kernel.c: the explicit kernels of the FD plate, ring by ring: y = A x, and the fused
+/* kernel.c: the explicit kernels of the FD plate, ring by ring: y = A x, and the fused
  * central-difference step (1 + a) w+ = 2 w - (1 - a) w- + k (p - D A w) of docs/theory-fd.md
  * (Hughes, The Finite Element Method, 1987, sec. 9.1).
  *

@@ -1,4 +1,4 @@
-/* mesh.c: structured hexahedral meshes of axisymmetric rotors: a rectilinear grid of cells
+/* rotor.c: structured hexahedral meshes of axisymmetric rotors: a rectilinear grid of cells
  * in the (r, z) half-plane, some active (annulus: all; hat: ring, wall and flange), swept
  * around the axis.  Nodes sit at r (cos t, sin t), so mid-side nodes lie on the true arcs. */
 #include <limits.h>
@@ -7,11 +7,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "fem_impl.h"
+#include "mesh_impl.h"
 
 const char *const sq_hat_clamp_names[] = {"bolt_circle", "flange_face", NULL};
 
-void sq_fem_mesh_defaults(sq_fem_mesh_options *opt)
+void sq_mesh_defaults(sq_mesh_options *opt)
 {
     opt->radial_elements = 8;
     opt->circumferential_elements = 64;
@@ -19,7 +19,7 @@ void sq_fem_mesh_defaults(sq_fem_mesh_options *opt)
     opt->order = 2;
 }
 
-void sq_fem_mesh_free(sq_fem_mesh *m)
+void sq_mesh_free(sq_mesh *m)
 {
     if (!m)
         return;
@@ -73,15 +73,15 @@ static void report_ctx(void *user, const char *section, const char *key, const c
         sq_error_append(ctx, "[%s] %s: %s", section, key, msg);
 }
 
-sq_status sq_fem_model_check(sq_ctx *ctx, const sq_fem_model *model)
+sq_status sq_mesh_rotor_check(sq_ctx *ctx, const sq_mesh_rotor *model)
 {
     sq_ctx_clear_error(ctx);
-    if (sq_fem_model_problems(model, report_ctx, ctx) > 0)
+    if (sq_mesh_rotor_problems(model, report_ctx, ctx) > 0)
         return SQ_ERR_INPUT;
     return SQ_OK;
 }
 
-int sq_fem_model_problems(const sq_fem_model *m, sq_fem_problem_fn fn, void *user)
+int sq_mesh_rotor_problems(const sq_mesh_rotor *m, sq_mesh_problem_fn fn, void *user)
 {
     int count = 0;
     char buf[256];
@@ -91,7 +91,7 @@ int sq_fem_model_problems(const sq_fem_model *m, sq_fem_problem_fn fn, void *use
         fn(user, sec, key, buf);                                                             \
         count++;                                                                             \
     } while (0)
-    const sq_fem_mesh_options *o = &m->mesh;
+    const sq_mesh_options *o = &m->mesh;
     if (o->radial_elements < 1 || o->radial_elements > 10000)
         PROBLEM("mesh", "radial_elements", "%ld is out of range (accepted 1 to 10000)",
                 o->radial_elements);
@@ -154,15 +154,15 @@ int sq_fem_model_problems(const sq_fem_model *m, sq_fem_problem_fn fn, void *use
 /* Lattice index of the node at natural coordinate c in an element starting at cell e. */
 static long lat(long e, int c, int q) { return q * e + (c + 1) * q / 2; }
 
-sq_status sq_fem_mesh_build(sq_ctx *ctx, const sq_fem_model *model, sq_fem_mesh *out)
+sq_status sq_mesh_rotor_build(sq_ctx *ctx, const sq_mesh_rotor *model, sq_mesh *out)
 {
     memset(out, 0, sizeof *out);
-    sq_status st = sq_fem_model_check(ctx, model);
+    sq_status st = sq_mesh_rotor_check(ctx, model);
     if (st != SQ_OK)
         return st;
     const sq_disc *d = &model->disc;
     const sq_hat *hat = &model->hat;
-    const sq_fem_mesh_options *o = &model->mesh;
+    const sq_mesh_options *o = &model->mesh;
     int q = (int)o->order;
     double b = d->inner_radius, a = d->outer_radius, h = d->thickness;
     double size_r = (a - b) / (double)o->radial_elements;
@@ -256,7 +256,7 @@ sq_status sq_fem_mesh_build(sq_ctx *ctx, const sq_fem_model *model, sq_fem_mesh 
                 int n = id[(i * nlz + j) * nlt + k];
                 if (n < 0)
                     continue;
-                double t = SQ_TWO_PI * (double)k / (double)nlt;
+                double t = (2 * SQ_PI) * (double)k / (double)nlt;
                 out->xyz[3 * n] = r * cos(t);
                 out->xyz[3 * n + 1] = r * sin(t);
                 out->xyz[3 * n + 2] = z;
@@ -273,7 +273,7 @@ sq_status sq_fem_mesh_build(sq_ctx *ctx, const sq_fem_model *model, sq_fem_mesh 
             }
         }
     }
-    const signed char(*nat)[3] = sq_fem_natural_nodes();
+    const signed char(*nat)[3] = sq_mesh_hex_nodes();
     size_t e = 0;
     for (long er = 0; er < NR; er++)
         for (long ez = 0; ez < NZ; ez++) {
@@ -315,6 +315,6 @@ done:
     free(active);
     free(id);
     if (st != SQ_OK)
-        sq_fem_mesh_free(out);
+        sq_mesh_free(out);
     return st;
 }

@@ -13,7 +13,7 @@
 #include <sys/mman.h>
 #endif
 
-#include "fem_impl.h"
+#include "sparse_impl.h"
 
 enum { HUGE_MIN = 4 << 20, HUGE_ALIGN = 2 << 20 };
 
@@ -52,7 +52,7 @@ static void *hp_calloc(size_t n, size_t size)
 }
 static void *hp_realloc(void *p, size_t n) { return advise(realloc(p, n), n); }
 
-void sq_fem_use_huge_pages(void)
+void sq_sparse_use_huge_pages(void)
 {
     SuiteSparse_config.malloc_func = hp_malloc;
     SuiteSparse_config.calloc_func = hp_calloc;

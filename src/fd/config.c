@@ -1,4 +1,4 @@
-/* fd_config.c: [transient], [load NAME] and [probe NAME] of "squeal respond" (keys, units and
+/* config.c: [transient], [load NAME] and [probe NAME] of "squeal respond" (keys, units and
  * ranges: docs/fd.md); positions are snapped to the nearest grid node. */
 #include <math.h>
 #include <stdio.h>
@@ -6,7 +6,7 @@
 #include <string.h>
 
 #include "fd_impl.h"
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 
 /* Position of a load or probe: radius + angle_deg, or a node number (1 + j nr + i). */
 static void position(sq_config *cfg, const sq_fd_model *m, const char *sec, double *radius,
@@ -28,9 +28,9 @@ static void position(sq_config *cfg, const sq_fd_model *m, const char *sec, doub
     } else {
         sq_config_real(cfg, sec, "radius", radius, (sq_real_spec){1, 0, b, a, 0, 0, "m"});
         sq_config_real(cfg, sec, "angle_deg", &deg, SQ_ANY_OR(0, "deg"));
-        *angle = fmod(deg, 360.0) * M_PI / 180;
+        *angle = fmod(deg, 360.0) * SQ_PI / 180;
         if (*angle < 0)
-            *angle += 2 * M_PI;
+            *angle += 2 * SQ_PI;
     }
     size_t ii, jj;
     sq_fd_nearest(m, *radius, *angle, &ii, &jj, unknown);

@@ -1,10 +1,10 @@
-/* fd_vtk.c: a deflection field on the polar grid as a VTK XML unstructured grid of quads
+/* vtk.c: a deflection field on the polar grid as a VTK XML unstructured grid of quads
  * (VTK File Formats, Kitware, "UnstructuredGrid"), for ParaView. */
 #include <math.h>
 #include <stdio.h>
 
 #include "fd_impl.h"
-#include "squeal/sq_io.h"
+#include "squeal/sq_core.h"
 
 sq_status sq_fd_write_vtu(sq_ctx *ctx, const sq_fd_model *m, const char *path,
                           const double *field, double scale)

@@ -8,13 +8,13 @@
 #include <cblas.h>
 #include <omp.h>
 
-#include "eigen_impl.h"
+#include "sparse_impl.h"
 
 /* Below some 2e9 flops (a few tenths of a second on one core) waking and spinning BLAS
  * threads costs more than they save. */
 #define SQ_EIGEN_THREADED_FLOPS 2e9
 
-int sq_eigen_threads_for(sq_ctx *ctx, double flops)
+int sq_sparse_eigen_threads_for(sq_ctx *ctx, double flops)
 {
     if (flops < SQ_EIGEN_THREADED_FLOPS)
         return 1;
@@ -22,7 +22,7 @@ int sq_eigen_threads_for(sq_ctx *ctx, double flops)
     return n > 0 ? n : openblas_get_num_threads();
 }
 
-void sq_eigen_threads_set(sq_eigen_threads *saved, int n)
+void sq_sparse_eigen_threads_set(sq_sparse_eigen_threads *saved, int n)
 {
     saved->blas = openblas_get_num_threads();
     saved->omp = omp_get_max_threads();
@@ -32,7 +32,7 @@ void sq_eigen_threads_set(sq_eigen_threads *saved, int n)
     omp_set_dynamic(1);
 }
 
-void sq_eigen_threads_restore(const sq_eigen_threads *saved)
+void sq_sparse_eigen_threads_restore(const sq_sparse_eigen_threads *saved)
 {
     openblas_set_num_threads(saved->blas);
     omp_set_num_threads(saved->omp);

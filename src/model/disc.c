@@ -49,10 +49,10 @@ static double omega_scale(const sq_disc *d)
 
 double sq_disc_frequency_hz(const sq_disc *d, double lambda2)
 {
-    return lambda2 * omega_scale(d) / (2.0 * M_PI);
+    return lambda2 * omega_scale(d) / (2.0 * SQ_PI);
 }
 
 double sq_disc_lambda2(const sq_disc *d, double frequency_hz)
 {
-    return 2.0 * M_PI * frequency_hz / omega_scale(d);
+    return 2.0 * SQ_PI * frequency_hz / omega_scale(d);
 }

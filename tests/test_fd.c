@@ -1,4 +1,4 @@
-/* test_plate_fd.c: modes of the finite-difference plate: second-order convergence, the fine
+/* test_fd.c: modes of the finite-difference plate: second-order convergence, the fine
  * grid against the exact solution, the Fourier-block spectrum against a dense eigensolution
  * of the assembled sparse operator, and the stability limit against power iteration. */
 #include <lapacke.h>

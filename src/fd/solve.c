@@ -1,4 +1,4 @@
-/* fd_solve.c: sparse LU (UMFPACK) of alpha I + beta A for the static plate D A w = p and
+/* solve.c: sparse LU (UMFPACK) of alpha I + beta A for the static plate D A w = p and
  * the Newmark step; the static problem itself. */
 #include <stdlib.h>
 #include <umfpack.h>

@@ -1,4 +1,4 @@
-/* fd_model.c: the polar grid, the discrete plate operator (its stencil weights and the CSR
+/* model.c: the polar grid, the discrete plate operator (its stencil weights and the CSR
  * matrix; the matrix-free product is in fd_kernel.c), node look-up; the Kronecker structure
  * A = sum_p radial[p] (x) T^p is explained in docs/theory-fd.md. */
 #include <math.h>
@@ -76,7 +76,7 @@ sq_status sq_fd_create(sq_ctx *ctx, const sq_disc *disc, const sq_fd_grid *grid,
     m->nr = grid->radial_nodes;
     m->nt = grid->circumferential_nodes;
     m->dr = dr;
-    m->dtheta = 2 * M_PI / (double)m->nt;
+    m->dtheta = 2 * SQ_PI / (double)m->nt;
     m->i0 = disc->inner_edge == SQ_EDGE_FREE ? 0 : 1;
     m->i1 = disc->outer_edge == SQ_EDGE_FREE ? m->nr - 1 : m->nr - 2;
     m->nu = m->i1 - m->i0 + 1;

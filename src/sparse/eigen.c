@@ -1,4 +1,4 @@
-/* eigen.c: sq_eigen_solve: ARPACK dsaupd/dseupd in shift-invert mode 3 (ARPACK Users'
+/* eigen.c: sq_sparse_eigen_solve: ARPACK dsaupd/dseupd in shift-invert mode 3 (ARPACK Users'
  * Guide, Lehoucq, Sorensen and Yang, SIAM 1998, sec. 3.2.3 and 4.2) with OP =
  * (K - sigma M)^-1 M applied through one CHOLMOD factorisation (supernodal LL', or
  * simplicial LDL' when the shift makes K - sigma M indefinite), then residual checks. */
@@ -8,11 +8,10 @@
 
 #include <arpack.h>
 
-#include "eigen_impl.h"
+#include "sparse_impl.h"
 
-#define TWO_PI 6.283185307179586476925286766559
 
-void sq_eigen_defaults(sq_eigen_options *opt)
+void sq_sparse_eigen_defaults(sq_sparse_eigen_options *opt)
 {
     memset(opt, 0, sizeof *opt);
     opt->count = 10;
@@ -21,10 +20,10 @@ void sq_eigen_defaults(sq_eigen_options *opt)
     opt->fmax_hz = 0;
     opt->tol = 1e-12;
     opt->max_iterations = 1000;
-    opt->method = SQ_EIGEN_AUTO;
+    opt->method = SQ_SPARSE_EIGEN_AUTO;
 }
 
-void sq_eigen_result_free(sq_eigen_result *r)
+void sq_sparse_eigen_result_free(sq_sparse_eigen_result *r)
 {
     if (!r)
         return;
@@ -34,7 +33,7 @@ void sq_eigen_result_free(sq_eigen_result *r)
     memset(r, 0, sizeof *r);
 }
 
-sq_status sq_eigen_result_alloc(sq_ctx *ctx, size_t n, size_t count, sq_eigen_result *out)
+sq_status sq_sparse_eigen_result_alloc(sq_ctx *ctx, size_t n, size_t count, sq_sparse_eigen_result *out)
 {
     out->n = n;
     out->count = count;
@@ -133,10 +132,10 @@ static sq_status factorise(sq_ctx *ctx, cholmod_sparse *S, int *perm, cholmod_co
     if (!L)
         return sq_error(ctx, cc->status == CHOLMOD_OUT_OF_MEMORY ? SQ_ERR_NOMEM : SQ_ERR_LIBRARY,
                         "eigen: CHOLMOD analyze failed (status %d)", cc->status);
-    sq_eigen_threads saved;
-    sq_eigen_threads_set(&saved, sq_eigen_threads_for(ctx, cc->fl));
+    sq_sparse_eigen_threads saved;
+    sq_sparse_eigen_threads_set(&saved, sq_sparse_eigen_threads_for(ctx, cc->fl));
     cholmod_factorize(S, L, cc);
-    sq_eigen_threads_restore(&saved);
+    sq_sparse_eigen_threads_restore(&saved);
     if (cc->status == CHOLMOD_NOT_POSDEF || L->minor < L->n) {
         /* An indefinite shift (sigma inside the spectrum): LDL' without pivoting works for
          * these matrices unless sigma hits an eigenvalue. */
@@ -176,7 +175,7 @@ static sq_status shifted_factor(sq_ctx *ctx, cholmod_sparse *Ku, cholmod_sparse 
         return SQ_ERR_NOMEM;
     cholmod_sparse view = *Ku, *S = &view, *added = NULL;
     view.x = Sx;
-    if (!sq_eigen_shift_on_pattern(Ku, Mu, sigma, Sx)) {
+    if (!sq_sparse_eigen_shift_on_pattern(Ku, Mu, sigma, Sx)) {
         free(Sx);
         Sx = NULL;
         double alpha[2] = {1, 0}, beta[2] = {-sigma, 0};
@@ -186,7 +185,7 @@ static sq_status shifted_factor(sq_ctx *ctx, cholmod_sparse *Ku, cholmod_sparse 
                             cc->status);
     }
     int *perm = NULL;
-    sq_status st = sq_eigen_block_ordering(ctx, S, cc, &perm);
+    sq_status st = sq_sparse_eigen_block_ordering(ctx, S, cc, &perm);
     if (st == SQ_OK)
         st = factorise(ctx, S, perm, cc, sigma, L);
     free(perm);
@@ -198,7 +197,7 @@ static sq_status shifted_factor(sq_ctx *ctx, cholmod_sparse *Ku, cholmod_sparse 
 /* One ARPACK run for nev pairs nearest sigma.  Fills out (ascending, converged only). */
 static sq_status arpack_run(sq_ctx *ctx, cholmod_sparse *Mu, cholmod_factor *L,
                             cholmod_common *cc, size_t nev, double sigma, double tol,
-                            int maxit, sq_eigen_result *out)
+                            int maxit, sq_sparse_eigen_result *out)
 {
     size_t n = Mu->nrow;
     size_t ncv = 2 * nev + 8;
@@ -269,7 +268,7 @@ static sq_status arpack_run(sq_ctx *ctx, cholmod_sparse *Mu, cholmod_factor *L,
             goto done;
         }
     }
-    st = sq_eigen_result_alloc(ctx, n, nconv, out);
+    st = sq_sparse_eigen_result_alloc(ctx, n, nconv, out);
     if (st != SQ_OK)
         goto done;
     /* Ascending order (dseupd's order depends on the mode). */
@@ -316,7 +315,7 @@ done:
  * four columns, not once per vector. */
 enum { FINISH_BLOCK = 8 };
 static sq_status finish_pairs(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M,
-                              cholmod_common *cc, sq_eigen_result *out)
+                              cholmod_common *cc, sq_sparse_eigen_result *out)
 {
     size_t n = out->n;
     double *kx = sq_calloc(ctx, n * FINISH_BLOCK, sizeof(double));
@@ -385,17 +384,17 @@ static sq_status check_matrix(sq_ctx *ctx, const cholmod_sparse *A, const char *
     return SQ_OK;
 }
 
-sq_status sq_eigen_solve(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M, cholmod_common *cc,
-                         const sq_eigen_options *opt, sq_eigen_result *out)
+sq_status sq_sparse_eigen_solve(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M, cholmod_common *cc,
+                         const sq_sparse_eigen_options *opt, sq_sparse_eigen_result *out)
 {
     if (!out)
         return sq_error(ctx, SQ_ERR_INPUT, "eigen: no result");
     memset(out, 0, sizeof *out);
     if (!K || !cc)
         return sq_error(ctx, SQ_ERR_INPUT, "eigen: K or the CHOLMOD common is NULL");
-    sq_eigen_options defaults;
+    sq_sparse_eigen_options defaults;
     if (!opt) {
-        sq_eigen_defaults(&defaults);
+        sq_sparse_eigen_defaults(&defaults);
         opt = &defaults;
     }
     size_t n = K->nrow;
@@ -406,15 +405,15 @@ sq_status sq_eigen_solve(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M, chol
         return st;
     if (n == 0)
         return sq_error(ctx, SQ_ERR_INPUT, "eigen: empty problem (0 unknowns)");
-    sq_eigen_want want = {0};
+    sq_sparse_eigen_want want = {0};
     want.band = opt->fmax_hz > 0;
     if (want.band) {
         if (!(opt->fmin_hz >= 0) || !(opt->fmin_hz <= opt->fmax_hz))
             return sq_error(ctx, SQ_ERR_INPUT,
                             "eigen: band fmin_hz = %g, fmax_hz = %g: want 0 <= fmin <= fmax",
                             opt->fmin_hz, opt->fmax_hz);
-        want.lo = opt->fmin_hz > 0 ? pow(TWO_PI * opt->fmin_hz, 2) : -INFINITY;
-        want.hi = pow(TWO_PI * opt->fmax_hz, 2);
+        want.lo = opt->fmin_hz > 0 ? pow((2 * SQ_PI) * opt->fmin_hz, 2) : -INFINITY;
+        want.hi = pow((2 * SQ_PI) * opt->fmax_hz, 2);
     } else {
         if (opt->count == 0 || opt->count > n)
             return sq_error(ctx, SQ_ERR_INPUT,
@@ -430,13 +429,13 @@ sq_status sq_eigen_solve(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M, chol
     if (isnan(want.sigma) && (st = auto_shift(ctx, K, M, &want.sigma)) != SQ_OK)
         return st;
 
-    int dense = opt->method == SQ_EIGEN_DENSE;
-    if (opt->method == SQ_EIGEN_AUTO)
+    int dense = opt->method == SQ_SPARSE_EIGEN_DENSE;
+    if (opt->method == SQ_SPARSE_EIGEN_AUTO)
         dense = n <= 400 || (!want.band && 2 * want.count + 8 > n && n <= 4000);
     int print = cc->print;
     cc->print = 0; /* the library never prints */
     if (dense) {
-        st = sq_eigen_dense(ctx, K, M, &want, out);
+        st = sq_sparse_eigen_dense(ctx, K, M, &want, out);
     } else if (!want.band && want.count + 1 >= n) {
         st = sq_error(ctx, SQ_ERR_INPUT,
                       "eigen: ARPACK computes at most n - 2 = %zu of %zu eigenpairs (asked %zu)",
@@ -455,8 +454,8 @@ sq_status sq_eigen_solve(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M, chol
         /* One thread for the Lanczos phase: its triangular solves and vector updates are
          * memory-bound level-2 calls, which idle threads only slow down (they spin between
          * calls and take the core from the solve). */
-        sq_eigen_threads saved;
-        sq_eigen_threads_set(&saved, 1);
+        sq_sparse_eigen_threads saved;
+        sq_sparse_eigen_threads_set(&saved, 1);
         if (st == SQ_OK && !want.band) {
             st = arpack_run(ctx, Mu, L, cc, want.count, want.sigma, opt->tol,
                             opt->max_iterations, out);
@@ -464,7 +463,7 @@ sq_status sq_eigen_solve(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M, chol
             /* Band: widen the request until the highest pair found lies above the band. */
             size_t nev = n - 2 < 20 ? n - 2 : 20;
             for (;;) {
-                sq_eigen_result_free(out);
+                sq_sparse_eigen_result_free(out);
                 st = arpack_run(ctx, Mu, L, cc, nev, want.sigma, opt->tol, opt->max_iterations,
                                 out);
                 if (st != SQ_OK || out->count == 0 || out->omega2[out->count - 1] > want.hi ||
@@ -484,7 +483,7 @@ sq_status sq_eigen_solve(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M, chol
                 out->converged = m;
             }
         }
-        sq_eigen_threads_restore(&saved);
+        sq_sparse_eigen_threads_restore(&saved);
         cholmod_free_factor(&L, cc);
         if (ko)
             cholmod_free_sparse(&Ku, cc);

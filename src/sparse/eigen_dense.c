@@ -6,7 +6,7 @@
 
 #include <lapacke.h>
 
-#include "eigen_impl.h"
+#include "sparse_impl.h"
 
 /* Symmetric dense copy (column-major, both triangles) of a CHOLMOD matrix. */
 static void to_dense(const cholmod_sparse *A, double *D)
@@ -18,7 +18,7 @@ static void to_dense(const cholmod_sparse *A, double *D)
         int end = A->packed ? Ap[j + 1] : Ap[j] + Anz[j];
         for (int k = Ap[j]; k < end; k++) {
             int i = Ai[k];
-            if (!sq_eigen_upper_entry(A, i, (int)j))
+            if (!sq_sparse_eigen_upper_entry(A, i, (int)j))
                 continue;
             D[(size_t)i + j * n] = Ax[k];
             D[j + (size_t)i * n] = Ax[k];
@@ -26,8 +26,8 @@ static void to_dense(const cholmod_sparse *A, double *D)
     }
 }
 
-sq_status sq_eigen_dense(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M,
-                         const sq_eigen_want *want, sq_eigen_result *out)
+sq_status sq_sparse_eigen_dense(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M,
+                         const sq_sparse_eigen_want *want, sq_sparse_eigen_result *out)
 {
     size_t n = K->nrow;
     double *A = sq_calloc(ctx, n * n, sizeof *A);
@@ -74,7 +74,7 @@ sq_status sq_eigen_dense(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M,
         for (size_t i = lo; i < hi; i++)
             pick[npick++] = i;
     }
-    st = sq_eigen_result_alloc(ctx, n, npick, out);
+    st = sq_sparse_eigen_result_alloc(ctx, n, npick, out);
     if (st != SQ_OK)
         goto done;
     for (size_t k = 0; k < npick; k++) {

@@ -8,9 +8,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "eigen_impl.h"
+#include "sparse_impl.h"
 
-int sq_eigen_shift_on_pattern(const cholmod_sparse *K, const cholmod_sparse *M, double sigma,
+int sq_sparse_eigen_shift_on_pattern(const cholmod_sparse *K, const cholmod_sparse *M, double sigma,
                               double *Sx)
 {
     if (K->stype <= 0 || M->stype <= 0 || !K->packed || !M->packed || !K->sorted ||
@@ -42,7 +42,7 @@ static int same_block(const int *Ap, const int *Ai, size_t j)
            memcmp(Ai + Ap[j], Ai + Ap[j + 1], (size_t)n0 * sizeof(int)) == 0;
 }
 
-sq_status sq_eigen_block_ordering(sq_ctx *ctx, const cholmod_sparse *A, cholmod_common *cc,
+sq_status sq_sparse_eigen_block_ordering(sq_ctx *ctx, const cholmod_sparse *A, cholmod_common *cc,
                                   int **out)
 {
     size_t n = A->ncol;

@@ -1,12 +1,11 @@
-/* sq_eigen.h: generalized symmetric sparse eigenproblems K x = lambda M x, the lowest modes
+/* sq_sparse.h: the sparse module: generalized symmetric sparse eigenproblems K x = lambda M x, the lowest modes
  * or a frequency band, by ARPACK shift-invert Lanczos (mode 3, Lehoucq, Sorensen and Yang,
  * ARPACK Users' Guide, SIAM 1998, sec. 3.2.3) on a CHOLMOD factorisation of K - sigma M,
  * with a dense LAPACK (dsygvd) path for small problems. */
-#ifndef SQ_EIGEN_H
-#define SQ_EIGEN_H
+#ifndef SQ_SPARSE_H
+#define SQ_SPARSE_H
 
 #include <stddef.h>
-#include <cholmod.h>
 
 #include "sq_core.h"
 
@@ -14,12 +13,16 @@
 extern "C" {
 #endif
 
-/* Which algorithm sq_eigen_solve uses. */
+/* CHOLMOD's matrix types (cholmod.h), declared so that this header compiles alone. */
+typedef struct cholmod_sparse_struct cholmod_sparse;
+typedef struct cholmod_common_struct cholmod_common;
+
+/* Which algorithm sq_sparse_eigen_solve uses. */
 typedef enum {
-    SQ_EIGEN_AUTO,   /* dense when n <= 400 or when nearly all pairs are wanted, else ARPACK */
-    SQ_EIGEN_ARPACK, /* always ARPACK shift-invert (needs count + 2 <= n) */
-    SQ_EIGEN_DENSE   /* always LAPACK dsygvd on dense copies (n up to a few thousand) */
-} sq_eigen_method;
+    SQ_SPARSE_EIGEN_AUTO,   /* dense when n <= 400 or when nearly all pairs are wanted, else ARPACK */
+    SQ_SPARSE_EIGEN_ARPACK, /* always ARPACK shift-invert (needs count + 2 <= n) */
+    SQ_SPARSE_EIGEN_DENSE   /* always LAPACK dsygvd on dense copies (n up to a few thousand) */
+} sq_sparse_eigen_method;
 
 typedef struct {
     size_t count;       /* the `count` eigenvalues nearest to sigma (with sigma at or below the
@@ -32,10 +35,10 @@ typedef struct {
     double tol;         /* ARPACK relative accuracy of the Ritz values; 0 = machine precision.
                            Default 1e-12 */
     int max_iterations; /* ARPACK implicit restarts (default 1000) */
-    sq_eigen_method method; /* default SQ_EIGEN_AUTO */
-} sq_eigen_options;
+    sq_sparse_eigen_method method; /* default SQ_SPARSE_EIGEN_AUTO */
+} sq_sparse_eigen_options;
 
-void sq_eigen_defaults(sq_eigen_options *opt);
+void sq_sparse_eigen_defaults(sq_sparse_eigen_options *opt);
 
 typedef struct {
     size_t n;          /* order of K and M */
@@ -46,7 +49,7 @@ typedef struct {
                           (rigid-body) pair, whose ||K x|| vanishes, the denominator is
                           ||K||_1 ||x||_2 */
     size_t converged;  /* pairs ARPACK reported converged (= count on success) */
-} sq_eigen_result;
+} sq_sparse_eigen_result;
 
 /* Solve K x = lambda M x for symmetric K and positive definite M.  K and M are real
  * CHOLMOD matrices with int indices (cholmod_start, not cholmod_l_start), stored as upper
@@ -55,10 +58,16 @@ typedef struct {
  * Errors: SQ_ERR_INPUT (shapes, types, count >= n), SQ_ERR_SINGULAR (K - sigma M cannot be
  * factorised), SQ_ERR_NOCONV (ARPACK stopped before every wanted pair converged: out holds
  * the `converged` pairs it has), SQ_ERR_LIBRARY, SQ_ERR_NOMEM.
- * out is zeroed first; free it with sq_eigen_result_free whatever the status. */
-sq_status sq_eigen_solve(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M, cholmod_common *cc,
-                         const sq_eigen_options *opt, sq_eigen_result *out);
-void sq_eigen_result_free(sq_eigen_result *r);
+ * out is zeroed first; free it with sq_sparse_eigen_result_free whatever the status. */
+sq_status sq_sparse_eigen_solve(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M, cholmod_common *cc,
+                         const sq_sparse_eigen_options *opt, sq_sparse_eigen_result *out);
+void sq_sparse_eigen_result_free(sq_sparse_eigen_result *r);
+
+/* Process-wide: CHOLMOD's (SuiteSparse's) allocations of 4 MB and more are advised onto
+ * transparent huge pages (Linux; elsewhere nothing changes).  Fewer page faults and TLB
+ * misses in large factorisations; blocks are still malloc's.  Call once at program start,
+ * before any CHOLMOD call (squeal's CLI does); never while CHOLMOD runs on another thread. */
+void sq_sparse_use_huge_pages(void);
 
 #ifdef __cplusplus
 }

@@ -1,4 +1,4 @@
-/* test_plate_fd_response.c: forced response of the finite-difference plate: discrete energy
+/* test_fd_response.c: forced response of the finite-difference plate: discrete energy
  * conservation (central difference and Newmark, held and free edges), the explicit stability
  * limit, the static uniform load against the axisymmetric closed form, the damped response
  * settling on the static solution, and the hammer spectrum peaking at the operator's own

@@ -1,19 +1,19 @@
-/* config.c: sq_fem_load: [disc] and [material] (plate module), [mesh] and [hat], with the
+/* rotor_load.c: sq_mesh_rotor_load: [disc] and [material] (model module), [mesh] and [hat], with the
  * hat's geometry checked so that the swept section cannot intersect itself. */
 #include <math.h>
 
-#include "fem_impl.h"
+#include "mesh_impl.h"
 
 static void report_cfg(void *user, const char *section, const char *key, const char *msg)
 {
     sq_config_problem(user, section, key, "%s", msg);
 }
 
-void sq_fem_load(sq_config *cfg, sq_fem_model *model)
+void sq_mesh_rotor_load(sq_config *cfg, sq_mesh_rotor *model)
 {
     sq_disc_load(cfg, &model->disc);
-    sq_fem_mesh_options *o = &model->mesh;
-    sq_fem_mesh_defaults(o);
+    sq_mesh_options *o = &model->mesh;
+    sq_mesh_defaults(o);
     sq_config_accept_section(cfg, "mesh");
     sq_config_int(cfg, "mesh", "radial_elements", &o->radial_elements, 0, 8, 1, 10000);
     sq_config_int(cfg, "mesh", "circumferential_elements", &o->circumferential_elements, 0, 64, 3,
@@ -36,5 +36,5 @@ void sq_fem_load(sq_config *cfg, sq_fem_model *model)
     }
     /* Cross-key checks only on values that passed their own range checks. */
     if (sq_config_problem_count(cfg) == 0)
-        sq_fem_model_problems(model, report_cfg, cfg);
+        sq_mesh_rotor_problems(model, report_cfg, cfg);
 }

@@ -1,4 +1,4 @@
-/* test_fem_eigen.c: sq_eigen_solve against closed-form spectra of linear bar elements.
+/* test_sparse_eigen.c: sq_sparse_eigen_solve against closed-form spectra of linear bar elements.
  * Reference: the fixed-fixed and free-free discrete bar with consistent mass has
  * lambda_k = (6 / h^2) (1 - cos t_k) / (2 + cos t_k) (c = 1), t_k = k pi / (N + 1) for N
  * interior nodes (fixed-fixed) and t_k = k pi / (N - 1), k = 0.., for N nodes (free-free):
@@ -7,7 +7,9 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "squeal/sq_eigen.h"
+#include <cholmod.h>
+
+#include "squeal/sq_sparse.h"
 #include "sq_test.h"
 
 #define PI 3.14159265358979323846
@@ -53,17 +55,17 @@ static double exact(size_t k, size_t N, int fixed, double h)
 }
 
 static void check_lowest(cholmod_common *cc, sq_ctx *ctx, size_t N, int fixed, int stype,
-                         sq_eigen_method method, size_t count)
+                         sq_sparse_eigen_method method, size_t count)
 {
     double h = 1.0 / (double)(fixed ? N + 1 : N - 1);
     cholmod_sparse *K, *M;
     bar(cc, N, fixed, stype, h, &K, &M);
-    sq_eigen_options opt;
-    sq_eigen_defaults(&opt);
+    sq_sparse_eigen_options opt;
+    sq_sparse_eigen_defaults(&opt);
     opt.count = count;
     opt.method = method;
-    sq_eigen_result r;
-    SQ_CHECK_STATUS(sq_eigen_solve(ctx, K, M, cc, &opt, &r), SQ_OK, ctx);
+    sq_sparse_eigen_result r;
+    SQ_CHECK_STATUS(sq_sparse_eigen_solve(ctx, K, M, cc, &opt, &r), SQ_OK, ctx);
     SQ_CHECK(r.count == count && r.converged == count, "all requested pairs");
     for (size_t k = 0; k < r.count; k++) {
         double want = exact(k, N, fixed, h);
@@ -92,7 +94,7 @@ static void check_lowest(cholmod_common *cc, sq_ctx *ctx, size_t N, int fixed, i
         cholmod_free_dense(&X, cc);
         cholmod_free_dense(&Y, cc);
     }
-    sq_eigen_result_free(&r);
+    sq_sparse_eigen_result_free(&r);
     cholmod_free_sparse(&K, cc);
     cholmod_free_sparse(&M, cc);
 }
@@ -104,14 +106,14 @@ int main(void)
     sq_ctx *ctx = sq_ctx_create();
 
     /* ARPACK shift-invert on a supernodal LL' factorisation, every storage form. */
-    check_lowest(&c, ctx, 2000, 1, 1, SQ_EIGEN_ARPACK, 12);
-    check_lowest(&c, ctx, 2000, 1, -1, SQ_EIGEN_ARPACK, 12);
-    check_lowest(&c, ctx, 600, 1, 0, SQ_EIGEN_AUTO, 8);
+    check_lowest(&c, ctx, 2000, 1, 1, SQ_SPARSE_EIGEN_ARPACK, 12);
+    check_lowest(&c, ctx, 2000, 1, -1, SQ_SPARSE_EIGEN_ARPACK, 12);
+    check_lowest(&c, ctx, 600, 1, 0, SQ_SPARSE_EIGEN_AUTO, 8);
     /* Free-free: singular K, automatic negative shift, one zero eigenvalue. */
-    check_lowest(&c, ctx, 1500, 0, 1, SQ_EIGEN_ARPACK, 6);
+    check_lowest(&c, ctx, 1500, 0, 1, SQ_SPARSE_EIGEN_ARPACK, 6);
     /* The dense path, including every eigenvalue of a small problem. */
-    check_lowest(&c, ctx, 60, 1, 1, SQ_EIGEN_DENSE, 60);
-    check_lowest(&c, ctx, 60, 0, -1, SQ_EIGEN_AUTO, 10);
+    check_lowest(&c, ctx, 60, 1, 1, SQ_SPARSE_EIGEN_DENSE, 60);
+    check_lowest(&c, ctx, 60, 0, -1, SQ_SPARSE_EIGEN_AUTO, 10);
 
     /* A shift inside the spectrum (indefinite K - sigma M, LDL'): the six nearest pairs. */
     {
@@ -119,49 +121,49 @@ int main(void)
         double h = 1.0 / (double)(N + 1);
         cholmod_sparse *K, *M;
         bar(&c, N, 1, 1, h, &K, &M);
-        sq_eigen_options opt;
-        sq_eigen_defaults(&opt);
-        opt.method = SQ_EIGEN_ARPACK;
+        sq_sparse_eigen_options opt;
+        sq_sparse_eigen_defaults(&opt);
+        opt.method = SQ_SPARSE_EIGEN_ARPACK;
         opt.count = 6;
         opt.sigma = 0.5 * (exact(100, N, 1, h) + exact(101, N, 1, h));
-        sq_eigen_result r;
-        SQ_CHECK_STATUS(sq_eigen_solve(ctx, K, M, &c, &opt, &r), SQ_OK, ctx);
+        sq_sparse_eigen_result r;
+        SQ_CHECK_STATUS(sq_sparse_eigen_solve(ctx, K, M, &c, &opt, &r), SQ_OK, ctx);
         SQ_CHECK(r.count == 6, "six pairs");
         for (size_t k = 0; k < r.count; k++)
             SQ_CHECK_REL(r.omega2[k], exact(98 + k, N, 1, h), 1e-9, "closed-form bar spectrum");
-        sq_eigen_result_free(&r);
+        sq_sparse_eigen_result_free(&r);
         cholmod_free_sparse(&K, &c);
         cholmod_free_sparse(&M, &c);
     }
 
     /* Band mode: every lambda in [f(lo), f(hi)]; the count follows from the closed form. */
-    for (int method = SQ_EIGEN_ARPACK; method <= SQ_EIGEN_DENSE; method++) {
-        size_t N = method == SQ_EIGEN_ARPACK ? 1200 : 200;
+    for (int method = SQ_SPARSE_EIGEN_ARPACK; method <= SQ_SPARSE_EIGEN_DENSE; method++) {
+        size_t N = method == SQ_SPARSE_EIGEN_ARPACK ? 1200 : 200;
         double h = 1.0 / (double)(N + 1);
         cholmod_sparse *K, *M;
         bar(&c, N, 1, 1, h, &K, &M);
-        sq_eigen_options opt;
-        sq_eigen_defaults(&opt);
-        opt.method = (sq_eigen_method)method;
+        sq_sparse_eigen_options opt;
+        sq_sparse_eigen_defaults(&opt);
+        opt.method = (sq_sparse_eigen_method)method;
         opt.fmin_hz = sqrt(exact(4, N, 1, h)) / (2 * PI) * 0.999;  /* from the 5th */
         opt.fmax_hz = sqrt(exact(40, N, 1, h)) / (2 * PI) * 1.001; /* to the 41st */
-        sq_eigen_result r;
-        SQ_CHECK_STATUS(sq_eigen_solve(ctx, K, M, &c, &opt, &r), SQ_OK, ctx);
+        sq_sparse_eigen_result r;
+        SQ_CHECK_STATUS(sq_sparse_eigen_solve(ctx, K, M, &c, &opt, &r), SQ_OK, ctx);
         SQ_CHECK(r.count == 37, "band holds modes 5..41 of the closed form");
         for (size_t k = 0; k < r.count; k++)
             SQ_CHECK_REL(r.omega2[k], exact(k + 4, N, 1, h), 1e-9, "closed-form bar spectrum");
-        sq_eigen_result_free(&r);
+        sq_sparse_eigen_result_free(&r);
 
         /* Bad input: more pairs than unknowns; a band upside down. */
         opt.fmax_hz = 0;
         opt.count = N + 1;
-        SQ_CHECK_STATUS(sq_eigen_solve(ctx, K, M, &c, &opt, &r), SQ_ERR_INPUT, ctx);
-        sq_eigen_result_free(&r);
+        SQ_CHECK_STATUS(sq_sparse_eigen_solve(ctx, K, M, &c, &opt, &r), SQ_ERR_INPUT, ctx);
+        sq_sparse_eigen_result_free(&r);
         opt.count = 5;
         opt.fmin_hz = 10;
         opt.fmax_hz = 5;
-        SQ_CHECK_STATUS(sq_eigen_solve(ctx, K, M, &c, &opt, &r), SQ_ERR_INPUT, ctx);
-        sq_eigen_result_free(&r);
+        SQ_CHECK_STATUS(sq_sparse_eigen_solve(ctx, K, M, &c, &opt, &r), SQ_ERR_INPUT, ctx);
+        sq_sparse_eigen_result_free(&r);
         cholmod_free_sparse(&K, &c);
         cholmod_free_sparse(&M, &c);
     }
@@ -173,40 +175,40 @@ int main(void)
         double h = 1.0 / (double)(N + 1);
         cholmod_sparse *K, *M;
         bar(&c, N, 1, 1, h, &K, &M);
-        sq_eigen_options opt;
-        sq_eigen_defaults(&opt);
-        opt.method = SQ_EIGEN_ARPACK;
+        sq_sparse_eigen_options opt;
+        sq_sparse_eigen_defaults(&opt);
+        opt.method = SQ_SPARSE_EIGEN_ARPACK;
         opt.count = 20;
         opt.sigma = 12.5 / (h * h); /* above the clustered top of the spectrum (12 / h^2) */
         opt.max_iterations = 1;
         opt.tol = 1e-15;
-        sq_eigen_result r;
-        SQ_CHECK_STATUS(sq_eigen_solve(ctx, K, M, &c, &opt, &r), SQ_ERR_NOCONV, ctx);
+        sq_sparse_eigen_result r;
+        SQ_CHECK_STATUS(sq_sparse_eigen_solve(ctx, K, M, &c, &opt, &r), SQ_ERR_NOCONV, ctx);
         SQ_CHECK(r.converged < 20 && r.count == r.converged, "converged count reported");
         printf("non-convergence case: %zu of 20 converged\n", r.converged);
         for (size_t k = 0; k < r.count; k++)
             SQ_CHECK(r.residual[k] < 1e-6, "the pairs returned are converged ones");
-        sq_eigen_result_free(&r);
+        sq_sparse_eigen_result_free(&r);
         /* A shift on an eigenvalue: K - sigma M singular. */
-        sq_eigen_defaults(&opt);
-        opt.method = SQ_EIGEN_ARPACK;
+        sq_sparse_eigen_defaults(&opt);
+        opt.method = SQ_SPARSE_EIGEN_ARPACK;
         opt.count = 3;
         opt.sigma = 0;
         cholmod_free_sparse(&K, &c);
         cholmod_free_sparse(&M, &c);
         bar(&c, N, 0, 1, 1.0 / (double)(N - 1), &K, &M); /* free-free: K singular */
-        sq_status st = sq_eigen_solve(ctx, K, M, &c, &opt, &r);
+        sq_status st = sq_sparse_eigen_solve(ctx, K, M, &c, &opt, &r);
         /* Rounding may leave the zero pivot tiny but nonzero: then the rigid mode must come
          * out at lambda = 0 all the same. */
         if (st == SQ_OK)
             SQ_CHECK_ABS(r.omega2[0], 0, 1e-6, "rigid mode at sigma = 0");
         else
             SQ_CHECK_STATUS(st, SQ_ERR_SINGULAR, ctx);
-        sq_eigen_result_free(&r);
+        sq_sparse_eigen_result_free(&r);
         cholmod_free_sparse(&K, &c);
         cholmod_free_sparse(&M, &c);
     }
-    sq_eigen_result_free(NULL);
+    sq_sparse_eigen_result_free(NULL);
     sq_ctx_free(ctx);
     cholmod_finish(&c);
     SQ_TEST_DONE();

@@ -1,0 +1,85 @@
+/* sq_mesh.h: the mesh module: the mesh type (nodes, elements, fixed nodes, the friction
+ * ring's lattice) and the structured generators of the annular disc and the hat rotor. */
+#ifndef SQ_MESH_H
+#define SQ_MESH_H
+
+#include <stddef.h>
+#include "sq_core.h"
+#include "sq_model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* [mesh]: a structured mesh of the friction ring (the hat and flange take the same size). */
+typedef struct {
+    long radial_elements;          /* across the ring, 1..10000 (default 8) */
+    long circumferential_elements; /* around, 3..100000 (default 64) */
+    long thickness_elements;       /* through the ring's thickness, 1..1000 (default 2) */
+    long order;                    /* 1 = 8-node, 2 = 20-node serendipity hexahedra (default 2) */
+} sq_mesh_options;
+
+void sq_mesh_defaults(sq_mesh_options *opt);
+
+typedef enum { SQ_HAT_CLAMP_BOLT_CIRCLE, SQ_HAT_CLAMP_FLANGE_FACE } sq_hat_clamp;
+/* Config names of sq_hat_clamp ("bolt_circle", "flange_face"), NULL-terminated. */
+extern const char *const sq_hat_clamp_names[];
+
+/* [hat]: a hat-section rotor.  The friction ring is [disc] (b <= r <= a, 0 <= z <= h); a
+ * cylindrical wall b - t_w <= r <= b rises from it to a flange r_bore <= r <= b, whose top
+ * face is at z = h + height.  The [disc] inner_edge is then ignored: the rotor is clamped
+ * at the flange. */
+typedef struct {
+    int enabled;               /* 1 when the config has a [hat] section */
+    double wall_thickness;     /* t_w, radial, m (0 < t_w < b - r_bore) */
+    double height;             /* axial offset of the flange's top face above the ring's top
+                                  face, m (> flange_thickness) */
+    double flange_thickness;   /* t_f, m */
+    double bore_radius;        /* the flange's inner radius, m (> 0) */
+    double bolt_circle_radius; /* m, r_bore < r_bc < b - t_w (used by bolt_circle) */
+    sq_hat_clamp clamp;        /* bolt_circle: every node on r = r_bc through the flange's
+                                  thickness fixed; flange_face: the flange's whole top face */
+} sq_hat;
+
+/* The model of `squeal modes --method fe`. */
+typedef struct {
+    sq_disc disc;              /* friction ring geometry, edges and material ([disc]) */
+    sq_hat hat;                /* [hat], when enabled */
+    sq_mesh_options mesh;  /* [mesh] */
+} sq_mesh_rotor;
+
+/* Read [disc], [material], [mesh] and [hat]; problems are recorded in cfg. */
+void sq_mesh_rotor_load(sq_config *cfg, sq_mesh_rotor *model);
+/* Check counts, order, edges and the hat geometry (exit-2 problems, with keys). */
+sq_status sq_mesh_rotor_check(sq_ctx *ctx, const sq_mesh_rotor *model);
+
+/* A hexahedral mesh.  Node order in each element is CalculiX's/Abaqus's (and VTK's):
+ * corners 1-4 of the bottom face, 5-8 of the top face, then mid-side nodes 9-12 (bottom),
+ * 13-16 (top), 17-20 (vertical edges). */
+typedef struct {
+    size_t nnodes;
+    double *xyz;            /* 3 * nnodes coordinates, m */
+    size_t nelems;
+    int order;              /* 1: 8-node, 2: 20-node elements */
+    int nodes_per_elem;     /* 8 or 20 */
+    int *conn;              /* nodes_per_elem * nelems node indices (0-based) */
+    unsigned char *fixed;   /* nnodes flags: 1 = all three displacements held at zero */
+    /* The friction ring's lattice (corner and mid-side lines; mode classification, plots):
+     * node ring_node[(ir * ring_nz + iz) * ring_nt + it] at radius ring_r[ir], height
+     * ring_z[iz] and angle 2 pi it / ring_nt, or -1 where a serendipity element has none. */
+    size_t ring_nr, ring_nz, ring_nt;
+    int *ring_node;
+    double *ring_r, *ring_z;
+} sq_mesh;
+
+/* Natural coordinates (xi, eta, zeta in {-1, 0, 1}) of a hexahedron's nodes in the order
+ * above: 20 rows, the first 8 being the 8-node element's. */
+const signed char (*sq_mesh_hex_nodes(void))[3];
+
+sq_status sq_mesh_rotor_build(sq_ctx *ctx, const sq_mesh_rotor *model, sq_mesh *out);
+void sq_mesh_free(sq_mesh *mesh);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,1 @@
+sq_module(mesh DEPENDS core model)

@@ -1,0 +1,1 @@
+sq_module(model DEPENDS core)
