@@ -119,13 +119,30 @@ int sq_cli_print_json(sq_cli *cli, cJSON *doc)
     return 0;
 }
 
+/* A JSON document written atomically (sq_output), formatted for people. */
+static sq_status write_json(sq_ctx *ctx, const char *path, const cJSON *doc)
+{
+    char *text = cJSON_Print(doc);
+    if (!text)
+        return sq_error(ctx, SQ_ERR_NOMEM, "out of memory formatting %s", path);
+    sq_output o;
+    sq_status s = sq_output_open(ctx, path, &o);
+    if (s == SQ_OK) {
+        fputs(text, o.fp);
+        fputc('\n', o.fp);
+        s = sq_output_commit(ctx, &o);
+    }
+    cJSON_free(text);
+    return s;
+}
+
 int sq_cli_emit_json(sq_cli *cli, cJSON *doc, const char *name)
 {
     if (!doc)
         return sq_cli_fail(cli, sq_error(cli->ctx, SQ_ERR_NOMEM, "out of memory building JSON"));
     if (cli->out_dir && name) {
         char *path = sq_cli_out_path(cli, name);
-        sq_status s = path ? sq_json_write(cli->ctx, path, doc) : SQ_ERR_IO;
+        sq_status s = path ? write_json(cli->ctx, path, doc) : SQ_ERR_IO;
         free(path);
         if (s != SQ_OK) {
             cJSON_Delete(doc);

@@ -81,13 +81,18 @@ void sq_log(sq_ctx *ctx, sq_log_level level, const char *fmt, ...)
 sq_status sq_progress(sq_ctx *ctx, double fraction, const char *stage);
 
 /* Small helpers shared by all modules. */
-/* calloc that records an SQ_ERR_NOMEM detail in ctx on failure; free with free(). */
+/* The one allocation family of the library: calloc, malloc and realloc of count x size
+ * bytes (the product checked for overflow) that record an SQ_ERR_NOMEM detail in ctx on
+ * failure and obey sq_ctx_fail_alloc_after; free with free().  sq_realloc leaves `block`
+ * valid when it fails.  ctx may be NULL (then no detail and no test countdown). */
 void *sq_calloc(sq_ctx *ctx, size_t count, size_t size);
+void *sq_malloc(sq_ctx *ctx, size_t count, size_t size);
+void *sq_realloc(sq_ctx *ctx, void *block, size_t count, size_t size);
 char *sq_strdup(const char *s);
 
 /* Failing allocator for tests that prove every error path frees what it allocated
- * (CSparse Tcov style): after `count` more successful sq_calloc calls on this context,
- * sq_calloc fails.  A negative count (the default) never fails. */
+ * (CSparse Tcov style): after `count` more successful sq_calloc, sq_malloc or sq_realloc
+ * calls on this context, the next one fails.  A negative count (the default) never fails. */
 void sq_ctx_fail_alloc_after(sq_ctx *ctx, long count);
 
 
@@ -207,9 +212,6 @@ typedef struct {
  * `comment` (may be NULL) goes first as "# ..." lines. */
 sq_status sq_csv_write(sq_ctx *ctx, const char *path, const sq_table *table, const char *comment);
 
-/* Write a JSON document (cJSON) to a file, atomically, formatted for people. */
-struct cJSON;
-sq_status sq_json_write(sq_ctx *ctx, const char *path, const struct cJSON *doc);
 
 /* Read a CSV of numbers with a header line.  Lines starting with '#' are skipped.
  * Returns SQ_ERR_INPUT with "file:line: ..." for a malformed row.  *header gets

@@ -1,1 +1,1 @@
-sq_module(core LIBS PkgConfig::INIH PkgConfig::CJSON)
+sq_module(core LIBS PkgConfig::INIH PkgConfig::FFTW Threads::Threads)

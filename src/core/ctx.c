@@ -1,5 +1,6 @@
 /* ctx.c: the analysis context: last-error detail, log and progress callbacks, threads. */
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -129,18 +130,55 @@ sq_status sq_progress(sq_ctx *ctx, double fraction, const char *stage)
     return ctx->progress(fraction, stage, ctx->progress_user);
 }
 
-void *sq_calloc(sq_ctx *ctx, size_t count, size_t size)
+/* The test allocator's countdown: 1 when this allocation is to fail (recorded in ctx). */
+static int fail_now(sq_ctx *ctx)
 {
     if (ctx && ctx->fail_alloc_after >= 0) {
         if (ctx->fail_alloc_after == 0) {
             sq_error(ctx, SQ_ERR_NOMEM, "out of memory (test allocator)");
-            return NULL;
+            return 1;
         }
         ctx->fail_alloc_after--;
     }
+    return 0;
+}
+
+void *sq_calloc(sq_ctx *ctx, size_t count, size_t size)
+{
+    if (fail_now(ctx))
+        return NULL;
     void *p = calloc(count ? count : 1, size ? size : 1);
     if (!p)
         sq_error(ctx, SQ_ERR_NOMEM, "out of memory allocating %zu x %zu bytes", count, size);
+    return p;
+}
+
+void *sq_malloc(sq_ctx *ctx, size_t count, size_t size)
+{
+    if (size && count > SIZE_MAX / size)
+        return sq_error(ctx, SQ_ERR_NOMEM, "out of memory: %zu x %zu bytes overflow", count,
+                        size), NULL;
+    if (fail_now(ctx))
+        return NULL;
+    size_t n = count * size;
+    void *p = malloc(n ? n : 1);
+    if (!p)
+        sq_error(ctx, SQ_ERR_NOMEM, "out of memory allocating %zu x %zu bytes", count, size);
+    return p;
+}
+
+void *sq_realloc(sq_ctx *ctx, void *block, size_t count, size_t size)
+{
+    if (size && count > SIZE_MAX / size)
+        return sq_error(ctx, SQ_ERR_NOMEM, "out of memory: %zu x %zu bytes overflow", count,
+                        size), NULL;
+    if (fail_now(ctx))
+        return NULL;
+    size_t n = count * size;
+    void *p = realloc(block, n ? n : 1);
+    if (!p)
+        sq_error(ctx, SQ_ERR_NOMEM, "out of memory growing a block to %zu x %zu bytes", count,
+                 size);
     return p;
 }
 

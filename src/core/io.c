@@ -1,6 +1,5 @@
 /* io.c: output files that appear whole or not at all (temporary name + rename),
  * directories, and CSV tables of numbers. */
-#include <cjson/cJSON.h>
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -127,20 +126,4 @@ sq_status sq_csv_write(sq_ctx *ctx, const char *path, const sq_table *t, const c
         fputc('\n', o.fp);
     }
     return sq_output_commit(ctx, &o);
-}
-
-sq_status sq_json_write(sq_ctx *ctx, const char *path, const cJSON *doc)
-{
-    char *text = cJSON_Print(doc);
-    if (!text)
-        return sq_error(ctx, SQ_ERR_NOMEM, "out of memory formatting %s", path);
-    sq_output o;
-    sq_status s = sq_output_open(ctx, path, &o);
-    if (s == SQ_OK) {
-        fputs(text, o.fp);
-        fputc('\n', o.fp);
-        s = sq_output_commit(ctx, &o);
-    }
-    cJSON_free(text);
-    return s;
 }

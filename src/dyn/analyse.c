@@ -1,11 +1,11 @@
 /* analyse.c: long-time behaviour of a simulated run: steady sliding, limit cycle (period
  * from mean-level crossings, amplitudes, stick fraction), divergence; spectrum with FFTW
  * (Hann window, one-sided amplitude; Harris, Proc. IEEE 66, 1978). */
-#include <fftw3.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "core_shared.h"
 #include "dyn_impl.h"
 
 /* Period from upward crossings of the mean: the smallest k (crossings per period, for
@@ -56,49 +56,26 @@ static size_t smooth_size(size_t n)
     return 1;
 }
 
-/* Hann-windowed one-sided amplitude spectrum of every dof over the last samples of
- * [i0, i1) (a smooth FFT length). */
+/* Hann-windowed one-sided amplitude spectrum (core's sq_spectrum_hann) of every dof about
+ * its offset over the last samples of [i0, i1) (a smooth FFT length). */
 static sq_status spectrum(sq_ctx *ctx, sq_dyn_result *r, size_t i0, size_t i1, double dt)
 {
     const size_t L = smooth_size(i1 - i0), n = r->ndof, nf = L / 2 + 1;
     i0 = i1 - L;
-    double *in = fftw_malloc(L * sizeof *in);
-    fftw_complex *outc = fftw_malloc(nf * sizeof *outc);
+    if (L < 4)
+        return SQ_OK; /* too short a history for a spectrum: none (nfreq = 0) */
     r->freq = sq_calloc(ctx, nf, sizeof *r->freq);
     r->spectrum = sq_calloc(ctx, nf * n, sizeof *r->spectrum);
-    fftw_plan plan = NULL;
-    if (in && outc) {
-        /* the FFTW planner is not thread-safe; execution of a plan is */
-#pragma omp critical(sq_fftw_planner)
-        plan = fftw_plan_dft_r2c_1d((int)L, in, outc, FFTW_ESTIMATE);
+    double *amp = sq_calloc(ctx, nf, sizeof *amp);
+    sq_status st = r->freq && r->spectrum && amp ? SQ_OK : SQ_ERR_NOMEM;
+    if (st == SQ_OK)
+        r->nfreq = nf;
+    for (size_t j = 0; j < n && st == SQ_OK; j++) {
+        st = sq_spectrum_hann(ctx, r->x + i0 * n + j, L, n, r->offset[j], dt, r->freq, amp);
+        for (size_t k = 0; k < nf && st == SQ_OK; k++)
+            r->spectrum[k * n + j] = amp[k];
     }
-    sq_status st = SQ_OK;
-    if (!in || !outc || !r->freq || !r->spectrum || !plan) {
-        st = sq_error(ctx, SQ_ERR_NOMEM, "out of memory for the spectrum");
-        goto done;
-    }
-    r->nfreq = nf;
-    double wsum = 0;
-    for (size_t i = 0; i < L; i++)
-        wsum += 0.5 - 0.5 * cos(2 * SQ_PI * (double)i / (double)L);
-    for (size_t k = 0; k < nf; k++)
-        r->freq[k] = (double)k / ((double)L * dt);
-    for (size_t j = 0; j < n; j++) {
-        for (size_t i = 0; i < L; i++) {
-            double w = 0.5 - 0.5 * cos(2 * SQ_PI * (double)i / (double)L);
-            in[i] = w * (r->x[(i0 + i) * n + j] - r->offset[j]);
-        }
-        fftw_execute(plan);
-        for (size_t k = 0; k < nf; k++)
-            r->spectrum[k * n + j] = (k ? 2 : 1) * hypot(outc[k][0], outc[k][1]) / wsum;
-    }
-done:
-    if (plan) {
-#pragma omp critical(sq_fftw_planner)
-        fftw_destroy_plan(plan);
-    }
-    fftw_free(in);
-    fftw_free(outc);
+    free(amp);
     return st;
 }
 

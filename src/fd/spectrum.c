@@ -1,10 +1,10 @@
-/* spectrum.c: amplitude spectrum of a probe history (FFTW r2c, Hann window with its
- * coherent gain 1/2 undone) and its peaks, refined by a parabola through the log amplitudes
+/* spectrum.c: amplitude spectrum of a probe history (core's Hann-windowed spectrum of the
+ * history less its mean) and its peaks, refined by a parabola through the log amplitudes
  * (Smith, Spectral Audio Signal Processing, 2011, "Quadratic interpolation of spectral peaks"). */
-#include <fftw3.h>
 #include <math.h>
 #include <stdlib.h>
 
+#include "core_shared.h"
 #include "fd_impl.h"
 
 sq_status sq_fd_spectrum(sq_ctx *ctx, const double *x, size_t n, double dt, double *freq,
@@ -12,36 +12,11 @@ sq_status sq_fd_spectrum(sq_ctx *ctx, const double *x, size_t n, double dt, doub
 {
     if (n < 4)
         return sq_error(ctx, SQ_ERR_INPUT, "fd: a spectrum needs at least 4 samples (got %zu)", n);
-    size_t nf = n / 2 + 1;
-    double *in = fftw_malloc(n * sizeof *in);
-    fftw_complex *outc = fftw_malloc(nf * sizeof *outc);
-    if (!in || !outc) {
-        fftw_free(in);
-        fftw_free(outc);
-        return sq_error(ctx, SQ_ERR_NOMEM, "fd: out of memory for a %zu-point FFT", n);
-    }
-    /* FFTW_ESTIMATE plans without overwriting the input, so fill it afterwards */
-    fftw_plan plan = fftw_plan_dft_r2c_1d((int)n, in, outc, FFTW_ESTIMATE);
     double mean = 0;
     for (size_t k = 0; k < n; k++)
         mean += x[k];
     mean /= (double)n;
-    for (size_t k = 0; k < n; k++) {
-        double hann = 0.5 - 0.5 * cos(2 * SQ_PI * (double)k / (double)n);
-        in[k] = (x[k] - mean) * hann;
-    }
-    fftw_execute(plan);
-    for (size_t k = 0; k < nf; k++) {
-        double re = outc[k][0], im = outc[k][1];
-        /* one-sided amplitude of a sinusoid: 2 |X| / n, times 2 for the Hann coherent gain */
-        double scale = (k == 0 || 2 * k == n) ? 2.0 : 4.0;
-        amplitude[k] = scale * sqrt(re * re + im * im) / (double)n;
-        freq[k] = (double)k / ((double)n * dt);
-    }
-    fftw_destroy_plan(plan);
-    fftw_free(in);
-    fftw_free(outc);
-    return SQ_OK;
+    return sq_spectrum_hann(ctx, x, n, 1, mean, dt, freq, amplitude);
 }
 
 size_t sq_fd_peaks(const double *freq, const double *amp, size_t nf, double rel, size_t max,

@@ -1,1 +1,1 @@
-sq_module(plot DEPENDS core LIBS PkgConfig::PLPLOT)
+sq_module(plot DEPENDS core LIBS PkgConfig::PLPLOT Threads::Threads)

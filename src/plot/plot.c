@@ -3,6 +3,7 @@
 #include <float.h>
 #include <math.h>
 #include <plplot/plplot.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,12 +16,15 @@ static int ends_with(const char *s, const char *suffix)
     return n >= m && strcmp(s + n - m, suffix) == 0;
 }
 
-/* PLplot reports a misuse (plabort) through a process-wide handler without a user pointer;
- * plotting is serial (PLplot is not thread-safe), so one record of the first message of
- * the current plot serves.  The library never prints: the message becomes the plot's error. */
-static int plot_failed;
-static char plot_message[256];
-static PLINT plot_errcode;
+/* PLplot keeps one process-wide state (its streams, the plabort handler, which has no user
+ * pointer) and is not thread-safe.  The plot lock serialises every plot of the process from
+ * sq_plot_begin to sq_plot_end, so analyses on several threads may plot; under it, one
+ * record of the first misuse message of the current plot serves.  The library never
+ * prints: the message becomes the plot's error. */
+static pthread_mutex_t plot_lock = PTHREAD_MUTEX_INITIALIZER;
+static int plot_failed;          /* guarded by plot_lock */
+static char plot_message[256];   /* guarded by plot_lock */
+static PLINT plot_errcode;       /* guarded by plot_lock */
 static char plot_errmsg[320]; /* PLplot copies up to 255 characters; set, it prints nothing */
 
 static void on_plabort(const char *message)
@@ -33,12 +37,13 @@ static void on_plabort(const char *message)
 sq_status sq_plot_begin(sq_ctx *ctx, const char *path, int width, int height, int nx, int ny,
                         sq_output *tmp)
 {
-    plot_failed = 0;
-    plsabort(on_plabort);
     /* PLplot writes the file itself: reserve the temporary name, then let it write there. */
     sq_status s = sq_output_open(ctx, path, tmp);
     if (s != SQ_OK)
         return s;
+    pthread_mutex_lock(&plot_lock);
+    plot_failed = 0;
+    plsabort(on_plabort);
     fclose(tmp->fp);
     tmp->fp = NULL;
     PLINT stream;
@@ -74,9 +79,12 @@ char *sq_plot_svg_twin(const sq_ctx *ctx, const char *path)
 sq_status sq_plot_end(sq_ctx *ctx, sq_output *tmp)
 {
     plend1();
-    if (plot_failed) {
-        sq_status s = sq_error(ctx, SQ_ERR_LIBRARY, "plot %s: PLplot: %s", tmp->path,
-                               plot_message);
+    int failed = plot_failed;
+    char message[sizeof plot_message];
+    memcpy(message, plot_message, sizeof message);
+    pthread_mutex_unlock(&plot_lock);
+    if (failed) {
+        sq_status s = sq_error(ctx, SQ_ERR_LIBRARY, "plot %s: PLplot: %s", tmp->path, message);
         sq_output_abort(tmp);
         return s;
     }

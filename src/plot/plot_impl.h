@@ -7,7 +7,8 @@
 #include "squeal/sq_core.h"
 #include "squeal/sq_plot.h"
 
-/* Start a stream of nx x ny sub-pages writing to a temporary name of path. */
+/* Start a stream of nx x ny sub-pages writing to a temporary name of path.  On success the
+ * process-wide plot lock is held until sq_plot_end, which must follow. */
 sq_status sq_plot_begin(sq_ctx *ctx, const char *path, int width, int height, int nx, int ny,
                         sq_output *tmp);
 /* Finish the stream and rename the file into place. */
