@@ -102,7 +102,7 @@ char *sq_cli_out_path(sq_cli *cli, const char *name)
         return NULL;
     if (sq_make_dirs(cli->ctx, cli->out_dir) != SQ_OK)
         return NULL;
-    return sq_path_join(cli->out_dir, name);
+    return sq_path_join(cli->ctx, cli->out_dir, name);
 }
 
 int sq_cli_print_json(sq_cli *cli, cJSON *doc)

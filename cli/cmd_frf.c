@@ -157,7 +157,7 @@ static int run(sq_cli *cli)
     int csv = len > 4 && strcmp(arg + len - 4, ".csv") == 0;
     int code;
     if (csv) {
-        cli->cfg = sq_config_create_empty("--set");
+        cli->cfg = sq_config_create_empty(cli->ctx, "--set");
         if (!cli->cfg)
             return sq_cli_fail(cli, SQ_ERR_NOMEM);
         for (int i = 0; i < cli->nsets; i++) {
@@ -174,7 +174,7 @@ static int run(sq_cli *cli)
     load_options(cli->cfg, &opt, &input, csv ? arg : NULL);
     if ((code = sq_cli_finish_config(cli)))
         return code;
-    char *in = (!csv && input[0] != '/') ? sq_path_join(sq_config_dir(cli->cfg), input) : strdup(input);
+    char *in = (!csv && input[0] != '/') ? sq_path_join(cli->ctx, sq_config_dir(cli->cfg), input) : strdup(input);
     if (!in)
         return sq_cli_fail(cli, SQ_ERR_NOMEM);
     sq_ema_hammer rec;

@@ -68,7 +68,7 @@ static int write_radial_shapes(sq_cli *cli, const sq_disc *disc, const sq_plate_
         else
             snprintf(name, sizeof name, "mode_%zu_n%d_s%d", j, modes->modes[j - 1].nodal_diameters,
                      modes->modes[j - 1].nodal_circles);
-        names[j] = sq_strdup(name);
+        names[j] = sq_strdup(cli->ctx, name);
         if (!names[j])
             code = sq_cli_fail(cli, SQ_ERR_NOMEM);
     }

@@ -88,7 +88,8 @@ sq_status sq_progress(sq_ctx *ctx, double fraction, const char *stage);
 void *sq_calloc(sq_ctx *ctx, size_t count, size_t size);
 void *sq_malloc(sq_ctx *ctx, size_t count, size_t size);
 void *sq_realloc(sq_ctx *ctx, void *block, size_t count, size_t size);
-char *sq_strdup(const char *s);
+/* A copy of s from sq_malloc (NULL for NULL s or when memory runs out). */
+char *sq_strdup(sq_ctx *ctx, const char *s);
 
 /* Failing allocator for tests that prove every error path frees what it allocated
  * (CSparse Tcov style): after `count` more successful sq_calloc, sq_malloc or sq_realloc
@@ -111,7 +112,7 @@ sq_status sq_config_load(sq_ctx *ctx, const char *path, sq_config **out);
 /* Parse INI text held in memory; `name` is used in messages in place of a file name. */
 sq_status sq_config_parse_string(sq_ctx *ctx, const char *name, const char *text, sq_config **out);
 /* An empty configuration (all values then come from --set or defaults). */
-sq_config *sq_config_create_empty(const char *name);
+sq_config *sq_config_create_empty(sq_ctx *ctx, const char *name);
 void sq_config_free(sq_config *cfg);
 
 /* Override "section.key=value" (the CLI's --set).  The section may hold spaces
@@ -199,7 +200,7 @@ void sq_output_abort(sq_output *out);
 /* Create a directory and its parents (mkdir -p). */
 sq_status sq_make_dirs(sq_ctx *ctx, const char *dir);
 /* Join dir and name into a new string ("dir/name"); dir NULL or "" gives name. */
-char *sq_path_join(const char *dir, const char *name);
+char *sq_path_join(sq_ctx *ctx, const char *dir, const char *name);
 
 /* A table of real numbers, row-major: data[row * ncols + col]. */
 typedef struct {

@@ -59,8 +59,8 @@ static char *file_key(sq_config *cfg, const char *key, int required)
     if (sq_config_string(cfg, "matrices", key, &v, required, NULL) <= 0 || !v || !*v)
         return NULL;
     if (v[0] == '/')
-        return sq_strdup(v);
-    return sq_path_join(sq_config_dir(cfg), v);
+        return sq_strdup(NULL, v);
+    return sq_path_join(NULL, sq_config_dir(cfg), v);
 }
 
 sq_status sq_cea_config_system(sq_ctx *ctx, sq_config *cfg, sq_cea_system **out,

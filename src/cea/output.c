@@ -14,7 +14,7 @@ static sq_status write_table(sq_ctx *ctx, const char *dir, const char *name,
                              const char *const *header, size_t ncols, size_t nrows,
                              const double *data, const char *comment)
 {
-    char *path = sq_path_join(dir, name);
+    char *path = sq_path_join(ctx, dir, name);
     if (!path)
         return sq_error(ctx, SQ_ERR_NOMEM, "cea: out of memory");
     sq_table t = {nrows, ncols, header, data};
@@ -295,7 +295,7 @@ sq_status sq_cea_write_plots(sq_ctx *ctx, const char *dir, const sq_cea_result *
     for (int w = 0; w < nplots && st == SQ_OK; w++) {
         char name[64];
         snprintf(name, sizeof name, "%s.png", names[w]); /* .svg copies: sq_ctx_set_svg_copies */
-        char *path = sq_path_join(dir, name);
+        char *path = sq_path_join(ctx, dir, name);
         if (!path)
             return sq_error(ctx, SQ_ERR_NOMEM, "cea: out of memory");
         st = w < 2 ? plot_one(ctx, path, r, w) : plot_merge(ctx, path, r, w - 2);

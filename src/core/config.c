@@ -11,43 +11,57 @@
 #include "config_impl.h"
 #include "squeal/sq_core.h"
 
-static char *trimmed_copy(const char *s)
+char *sq_config_strdup(sq_config *cfg, const char *s)
+{
+    char *d = sq_strdup(cfg->ctx, s);
+    if (!d)
+        cfg->out_of_memory = 1;
+    return d;
+}
+
+static char *trimmed_copy(sq_config *cfg, const char *s)
 {
     while (isspace((unsigned char)*s))
         s++;
     size_t n = strlen(s);
     while (n > 0 && isspace((unsigned char)s[n - 1]))
         n--;
-    char *d = malloc(n + 1);
+    char *d = sq_malloc(cfg->ctx, n + 1, 1);
     if (d) {
         memcpy(d, s, n);
         d[n] = '\0';
+    } else {
+        cfg->out_of_memory = 1;
     }
     return d;
 }
 
-static int grow(void **array, size_t *cap, size_t need, size_t elem)
+/* Room for `need` elements of `elem` bytes in *array (capacity *cap, doubled as needed). */
+static int grow(sq_config *cfg, void **array, size_t *cap, size_t need, size_t elem)
 {
     if (need <= *cap)
         return 1;
     size_t ncap = *cap ? 2 * *cap : 16;
     while (ncap < need)
         ncap *= 2;
-    void *p = realloc(*array, ncap * elem);
-    if (!p)
+    void *p = sq_realloc(cfg->ctx, *array, ncap, elem);
+    if (!p) {
+        cfg->out_of_memory = 1;
         return 0;
+    }
     *array = p;
     *cap = ncap;
     return 1;
 }
 
-sq_config *sq_config_create_empty(const char *name)
+sq_config *sq_config_create_empty(sq_ctx *ctx, const char *name)
 {
-    sq_config *cfg = calloc(1, sizeof *cfg);
+    sq_config *cfg = sq_calloc(ctx, 1, sizeof *cfg);
     if (!cfg)
         return NULL;
-    cfg->path = sq_strdup(name ? name : "--set");
-    cfg->dir = sq_strdup("");
+    cfg->ctx = ctx;
+    cfg->path = sq_config_strdup(cfg, name ? name : "--set");
+    cfg->dir = cfg->path ? sq_config_strdup(cfg, "") : NULL;
     if (!cfg->path || !cfg->dir) {
         sq_config_free(cfg);
         return NULL;
@@ -95,11 +109,11 @@ static sq_config_section_rec *add_section(sq_config *cfg, const char *name, int 
     sq_config_section_rec *s = sq_config_find_section(cfg, name);
     if (s)
         return s;
-    if (!grow((void **)&cfg->sections, &cfg->csections, cfg->nsections + 1, sizeof *s))
+    if (!grow(cfg, (void **)&cfg->sections, &cfg->csections, cfg->nsections + 1, sizeof *s))
         return NULL;
     s = &cfg->sections[cfg->nsections];
     memset(s, 0, sizeof *s);
-    s->name = sq_strdup(name);
+    s->name = sq_config_strdup(cfg, name);
     if (!s->name)
         return NULL;
     s->line = line;
@@ -121,13 +135,13 @@ static int add_entry(sq_config *cfg, const char *section, const char *key, const
 {
     if (!add_section(cfg, section, line))
         return 0;
-    if (!grow((void **)&cfg->entries, &cfg->centries, cfg->nentries + 1, sizeof(sq_config_entry)))
+    if (!grow(cfg, (void **)&cfg->entries, &cfg->centries, cfg->nentries + 1, sizeof(sq_config_entry)))
         return 0;
     sq_config_entry *e = &cfg->entries[cfg->nentries];
     memset(e, 0, sizeof *e);
-    e->section = sq_strdup(section);
-    e->key = sq_strdup(key);
-    e->value = trimmed_copy(value);
+    e->section = sq_config_strdup(cfg, section);
+    e->key = sq_config_strdup(cfg, key);
+    e->value = trimmed_copy(cfg, value);
     e->line = line;
     e->from_set = from_set;
     if (!e->section || !e->key || !e->value) {
@@ -158,12 +172,14 @@ void sq_config_vproblem_at(sq_config *cfg, const sq_config_entry *e, const char 
             snprintf(prefix, sizeof prefix, "%s", cfg->path);
     }
     size_t n = strlen(prefix) + strlen(body) + 3;
-    char *msg = malloc(n);
-    if (!msg)
+    char *msg = sq_malloc(cfg->ctx, n, 1);
+    if (!msg) {
+        cfg->out_of_memory = 1;
         return;
+    }
     snprintf(msg, n, "%s: %s", prefix, body);
-    if (!grow((void **)&cfg->problems, &cfg->cproblems, cfg->nproblems + 1, sizeof(char *)) ||
-        !grow((void **)&cfg->problem_lines, &cfg->cproblem_lines, cfg->nproblems + 1, sizeof(int))) {
+    if (!grow(cfg, (void **)&cfg->problems, &cfg->cproblems, cfg->nproblems + 1, sizeof(char *)) ||
+        !grow(cfg, (void **)&cfg->problem_lines, &cfg->cproblem_lines, cfg->nproblems + 1, sizeof(int))) {
         free(msg);
         return;
     }
@@ -219,7 +235,7 @@ static void note_section_header(reader_state *st, const char *buf)
         n = sizeof name - 1;
     memcpy(name, p + 1, n);
     name[n] = '\0';
-    char *t = trimmed_copy(name);
+    char *t = trimmed_copy(st->cfg, name);
     if (!t) {
         st->failed = 1;
         return;
@@ -300,10 +316,10 @@ static sq_status set_dir(sq_config *cfg, const char *path)
     const char *slash = strrchr(path, '/');
     free(cfg->dir);
     if (!slash) {
-        cfg->dir = sq_strdup("");
+        cfg->dir = sq_config_strdup(cfg, "");
     } else {
         size_t n = (size_t)(slash - path);
-        cfg->dir = malloc(n + 2);
+        cfg->dir = sq_malloc(cfg->ctx, n + 2, 1);
         if (cfg->dir) {
             memcpy(cfg->dir, path, n + 1);
             cfg->dir[n + 1] = '\0';
@@ -319,7 +335,7 @@ sq_status sq_config_load(sq_ctx *ctx, const char *path, sq_config **out)
     if (!fp)
         return sq_error(ctx, SQ_ERR_INPUT, "%s: cannot open configuration file: %s", path,
                         strerror(errno));
-    sq_config *cfg = sq_config_create_empty(path);
+    sq_config *cfg = sq_config_create_empty(ctx, path);
     if (!cfg || set_dir(cfg, path) != SQ_OK) {
         fclose(fp);
         sq_config_free(cfg);
@@ -339,7 +355,7 @@ sq_status sq_config_load(sq_ctx *ctx, const char *path, sq_config **out)
 sq_status sq_config_parse_string(sq_ctx *ctx, const char *name, const char *text, sq_config **out)
 {
     *out = NULL;
-    sq_config *cfg = sq_config_create_empty(name);
+    sq_config *cfg = sq_config_create_empty(ctx, name);
     if (!cfg)
         return sq_error(ctx, SQ_ERR_NOMEM, "out of memory");
     reader_state st = {.text = text};
@@ -371,7 +387,7 @@ sq_status sq_config_set(sq_ctx *ctx, sq_config *cfg, const char *assignment)
     section[ns] = '\0';
     memcpy(key, dot + 1, nk);
     key[nk] = '\0';
-    char *s = trimmed_copy(section), *k = trimmed_copy(key);
+    char *s = trimmed_copy(cfg, section), *k = trimmed_copy(cfg, key);
     int ok = s && k && add_entry(cfg, s, k, eq + 1, 0, 1);
     free(s);
     free(k);
@@ -453,11 +469,11 @@ void sq_config_note_query(sq_config *cfg, const char *section, const char *key)
             ((q->key == NULL && key == NULL) || (q->key && key && strcmp(q->key, key) == 0)))
             return;
     }
-    if (!grow((void **)&cfg->queries, &cfg->cqueries, cfg->nqueries + 1, sizeof(sq_config_query)))
+    if (!grow(cfg, (void **)&cfg->queries, &cfg->cqueries, cfg->nqueries + 1, sizeof(sq_config_query)))
         return;
     sq_config_query *q = &cfg->queries[cfg->nqueries];
-    q->section = sq_strdup(section);
-    q->key = key ? sq_strdup(key) : NULL;
+    q->section = sq_config_strdup(cfg, section);
+    q->key = key ? sq_config_strdup(cfg, key) : NULL;
     if (!q->section || (key && !q->key)) {
         free(q->section);
         free(q->key);

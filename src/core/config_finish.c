@@ -84,6 +84,9 @@ static const char *suggest_section(const sq_config *cfg, const char *section)
 
 sq_status sq_config_finish(sq_ctx *ctx, sq_config *cfg)
 {
+    if (cfg->out_of_memory)
+        return sq_error(ctx, SQ_ERR_NOMEM, "%s: out of memory while reading the configuration",
+                        cfg->path);
     for (size_t i = 0; i < cfg->nsections; i++) {
         const sq_config_section_rec *s = &cfg->sections[i];
         if (s->known)

@@ -24,6 +24,8 @@ typedef struct {
 } sq_config_query;
 
 struct sq_config {
+    sq_ctx *ctx;         /* allocations (sq_malloc family); must outlive the config */
+    int out_of_memory;   /* an allocation failed: sq_config_finish reports SQ_ERR_NOMEM */
     char *path, *dir;
     sq_config_entry *entries;
     size_t nentries, centries;
@@ -35,6 +37,9 @@ struct sq_config {
     int *problem_lines;  /* line each problem refers to (0 = --set or the whole file) */
     size_t nproblems, cproblems, cproblem_lines;
 };
+
+/* sq_strdup on the config's context; a failure marks the config out of memory. */
+char *sq_config_strdup(sq_config *cfg, const char *s);
 
 sq_config_entry *sq_config_find_entry(const sq_config *cfg, const char *section, const char *key);
 sq_config_section_rec *sq_config_find_section(const sq_config *cfg, const char *name);

@@ -70,31 +70,33 @@ sq_status sq_csv_read(sq_ctx *ctx, const char *path, sq_csv *out)
             size_t n = 1;
             for (char *c = buf; *c; c++)
                 n += *c == ',';
-            out->header = calloc(n, sizeof(char *));
+            out->header = sq_calloc(ctx, n, sizeof(char *));
             if (!out->header) {
-                s = sq_error(ctx, SQ_ERR_NOMEM, "out of memory");
+                s = SQ_ERR_NOMEM;
                 break;
             }
             char *save = NULL;
             for (char *tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
-                out->header[out->ncols] = sq_strdup(trim(tok));
+                out->header[out->ncols] = sq_strdup(ctx, trim(tok));
                 if (!out->header[out->ncols++]) {
-                    s = sq_error(ctx, SQ_ERR_NOMEM, "out of memory");
+                    s = SQ_ERR_NOMEM;
                     break;
                 }
             }
+            if (s != SQ_OK)
+                break;
             continue;
         }
         if (out->nrows == rows_cap) {
             rows_cap = rows_cap ? 2 * rows_cap : 64;
-            double *d = realloc(out->data, rows_cap * out->ncols * sizeof(double));
-            int *l = d ? realloc(out->line, rows_cap * sizeof(int)) : NULL;
+            double *d = sq_realloc(ctx, out->data, rows_cap * out->ncols, sizeof(double));
+            int *l = d ? sq_realloc(ctx, out->line, rows_cap, sizeof(int)) : NULL;
             if (d)
                 out->data = d;
             if (l)
                 out->line = l;
             if (!d || !l) {
-                s = sq_error(ctx, SQ_ERR_NOMEM, "out of memory");
+                s = SQ_ERR_NOMEM;
                 break;
             }
         }

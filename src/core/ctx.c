@@ -19,6 +19,9 @@ struct sq_ctx {
     long fail_alloc_after; /* tests: sq_calloc fails after this many successes; < 0 never */
 };
 
+/* The context's own storage (itself and its error text) is the one allocation outside the
+ * sq_malloc family: it exists before any context does, and an error detail must not be lost
+ * to the test allocator's countdown. */
 sq_ctx *sq_ctx_create(void)
 {
     sq_ctx *ctx = calloc(1, sizeof *ctx);
@@ -182,12 +185,12 @@ void *sq_realloc(sq_ctx *ctx, void *block, size_t count, size_t size)
     return p;
 }
 
-char *sq_strdup(const char *s)
+char *sq_strdup(sq_ctx *ctx, const char *s)
 {
     if (!s)
         return NULL;
     size_t n = strlen(s) + 1;
-    char *d = malloc(n);
+    char *d = sq_malloc(ctx, n, 1);
     if (d)
         memcpy(d, s, n);
     return d;

@@ -10,13 +10,13 @@
 
 #include "squeal/sq_core.h"
 
-char *sq_path_join(const char *dir, const char *name)
+char *sq_path_join(sq_ctx *ctx, const char *dir, const char *name)
 {
     if (!dir || !*dir)
-        return sq_strdup(name);
+        return sq_strdup(ctx, name);
     size_t nd = strlen(dir), nn = strlen(name);
     int slash = dir[nd - 1] != '/';
-    char *p = malloc(nd + slash + nn + 1);
+    char *p = sq_malloc(ctx, nd + slash + nn + 1, 1);
     if (!p)
         return NULL;
     memcpy(p, dir, nd);
@@ -28,9 +28,11 @@ char *sq_path_join(const char *dir, const char *name)
 
 sq_status sq_make_dirs(sq_ctx *ctx, const char *dir)
 {
-    char *p = sq_strdup(dir);
+    if (!dir || !*dir)
+        return sq_error(ctx, SQ_ERR_INPUT, "an output directory name is empty");
+    char *p = sq_strdup(ctx, dir);
     if (!p)
-        return sq_error(ctx, SQ_ERR_NOMEM, "out of memory");
+        return SQ_ERR_NOMEM;
     for (char *c = p + 1; ; c++) {
         if (*c == '/' || *c == '\0') {
             char saved = *c;
@@ -56,12 +58,12 @@ sq_status sq_make_dirs(sq_ctx *ctx, const char *dir)
 sq_status sq_output_open(sq_ctx *ctx, const char *path, sq_output *out)
 {
     memset(out, 0, sizeof *out);
-    out->path = sq_strdup(path);
+    out->path = sq_strdup(ctx, path);
     size_t n = strlen(path) + 32;
-    out->tmp_path = malloc(n);
-    if (!out->path || !out->tmp_path) {
+    out->tmp_path = out->path ? sq_malloc(ctx, n, 1) : NULL;
+    if (!out->tmp_path) {
         sq_output_abort(out);
-        return sq_error(ctx, SQ_ERR_NOMEM, "out of memory");
+        return SQ_ERR_NOMEM;
     }
     snprintf(out->tmp_path, n, "%s.tmp%ld", path, (long)getpid());
     out->fp = fopen(out->tmp_path, "w");

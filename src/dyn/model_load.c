@@ -117,10 +117,15 @@ static int read_table(sq_ctx *ctx, int *nomem, sq_config *cfg, const char *sec, 
                       const char *file, const char *xcol, const char *ycol, size_t *n,
                       double **x, double **y)
 {
-    char *path = file[0] == '/' ? sq_strdup(file) : sq_path_join(sq_config_dir(cfg), file);
+    char *path = file[0] == '/' ? sq_strdup(ctx, file) : sq_path_join(ctx, sq_config_dir(cfg), file);
     sq_csv csv = {0};
     int ok = 0;
-    if (sq_csv_read(ctx, path, &csv) != SQ_OK) {
+    sq_status read = path ? sq_csv_read(ctx, path, &csv) : SQ_ERR_NOMEM;
+    if (read == SQ_ERR_NOMEM) {
+        *nomem = 1;
+        goto done;
+    }
+    if (read != SQ_OK) {
         sq_config_problem(cfg, sec, key, "%s = %s in [%s]: %s", key, file, sec,
                           sq_ctx_last_error(ctx));
         goto done;

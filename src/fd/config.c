@@ -41,7 +41,7 @@ static void position(sq_config *cfg, const sq_fd_model *m, const char *sec, doub
 static char *label_dup(sq_ctx *ctx, const char *sec)
 {
     const char *l = sq_config_section_label(sec);
-    char *s = sq_strdup(l ? l : sec);
+    char *s = sq_strdup(ctx, l ? l : sec);
     if (!s)
         sq_error(ctx, SQ_ERR_NOMEM, "fd: out of memory");
     return s;
@@ -52,7 +52,7 @@ static sq_status read_table(sq_ctx *ctx, sq_config *cfg, const char *sec, sq_fd_
     const char *file = NULL;
     if (sq_config_string(cfg, sec, "file", &file, 1, NULL) != 1)
         return SQ_OK;
-    char *path = file[0] == '/' ? sq_strdup(file) : sq_path_join(sq_config_dir(cfg), file);
+    char *path = file[0] == '/' ? sq_strdup(ctx, file) : sq_path_join(ctx, sq_config_dir(cfg), file);
     if (!path)
         return sq_error(ctx, SQ_ERR_NOMEM, "fd: out of memory");
     sq_csv csv;

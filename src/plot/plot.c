@@ -63,12 +63,12 @@ sq_status sq_plot_begin(sq_ctx *ctx, const char *path, int width, int height, in
     return SQ_OK;
 }
 
-char *sq_plot_svg_twin(const sq_ctx *ctx, const char *path)
+char *sq_plot_svg_twin(sq_ctx *ctx, const char *path)
 {
     if (!sq_ctx_svg_copies(ctx) || !ends_with(path, ".png"))
         return NULL;
     size_t n = strlen(path);
-    char *t = malloc(n + 1);
+    char *t = sq_malloc(ctx, n + 1, 1);
     if (t) {
         memcpy(t, path, n - 3);
         memcpy(t + n - 3, "svg", 4);
@@ -76,9 +76,14 @@ char *sq_plot_svg_twin(const sq_ctx *ctx, const char *path)
     return t;
 }
 
-sq_status sq_plot_end(sq_ctx *ctx, sq_output *tmp)
+sq_status sq_plot_end(sq_ctx *ctx, sq_output *tmp, sq_status drawn)
 {
     plend1();
+    if (drawn != SQ_OK) {
+        pthread_mutex_unlock(&plot_lock);
+        sq_output_abort(tmp);
+        return drawn;
+    }
     int failed = plot_failed;
     char message[sizeof plot_message];
     memcpy(message, plot_message, sizeof message);
@@ -136,14 +141,13 @@ static void series_range(const sq_plot_series *s, size_t n, int logx, int logy, 
     r[3] += pad;
 }
 
-static void draw_series(const sq_plot_series *s, size_t k, int logx, int logy)
+static sq_status draw_series(sq_ctx *ctx, const sq_plot_series *s, size_t k, int logx, int logy)
 {
-    PLFLT *x = malloc((s->n ? s->n : 1) * sizeof(PLFLT));
-    PLFLT *y = malloc((s->n ? s->n : 1) * sizeof(PLFLT));
+    PLFLT *x = sq_malloc(ctx, s->n, sizeof(PLFLT));
+    PLFLT *y = x ? sq_malloc(ctx, s->n, sizeof(PLFLT)) : NULL;
     if (!x || !y) {
         free(x);
-        free(y);
-        return;
+        return SQ_ERR_NOMEM;
     }
     PLINT m = 0;
     for (size_t i = 0; i < s->n; i++) {
@@ -161,6 +165,7 @@ static void draw_series(const sq_plot_series *s, size_t k, int logx, int logy)
         plpoin(m, x, y, s->symbol ? s->symbol : 17 + (PLINT)(k % 4));
     free(x);
     free(y);
+    return SQ_OK;
 }
 
 /* Legend layout: rows of labels under the x-axis label, in one column, or two (filled
@@ -237,10 +242,10 @@ static sq_status xy_once(sq_ctx *ctx, const char *path, const sq_plot_axes *axes
     series_range(series, nseries, axes->log_x, axes->log_y, r);
     legend_layout L = legend_plan(series, nseries);
     draw_axes(axes, r, L);
-    for (size_t k = 0; k < nseries; k++)
-        draw_series(&series[k], k, axes->log_x, axes->log_y);
+    for (size_t k = 0; k < nseries && s == SQ_OK; k++)
+        s = draw_series(ctx, &series[k], k, axes->log_x, axes->log_y);
     draw_legend(series, nseries, L);
-    return sq_plot_end(ctx, &tmp);
+    return sq_plot_end(ctx, &tmp, s);
 }
 
 sq_status sq_plot_xy(sq_ctx *ctx, const char *path, const sq_plot_axes *axes,
@@ -257,7 +262,7 @@ static sq_status panels_once(sq_ctx *ctx, const char *path, const sq_plot_axes *
     sq_status s = sq_plot_begin(ctx, path, axes->width, height, 1, (int)npanels, &tmp);
     if (s != SQ_OK)
         return s;
-    for (size_t k = 0; k < npanels; k++) {
+    for (size_t k = 0; k < npanels && s == SQ_OK; k++) {
         double r[4];
         series_range(&series[k], 1, axes->log_x, axes->log_y, r);
         sq_plot_axes a = *axes;
@@ -267,9 +272,9 @@ static sq_status panels_once(sq_ctx *ctx, const char *path, const sq_plot_axes *
         draw_axes(&a, r, (legend_layout){0, 1});
         sq_plot_series one = series[k];
         one.label = NULL;
-        draw_series(&one, 0, axes->log_x, axes->log_y);
+        s = draw_series(ctx, &one, 0, axes->log_x, axes->log_y);
     }
-    return sq_plot_end(ctx, &tmp);
+    return sq_plot_end(ctx, &tmp, s);
 }
 
 sq_status sq_plot_panels(sq_ctx *ctx, const char *path, const sq_plot_axes *axes,

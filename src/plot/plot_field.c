@@ -104,7 +104,7 @@ static sq_status annulus_once(sq_ctx *ctx, const char *path, double r_inner, dou
     plFree2dGrid(z, (PLINT)nr, (PLINT)ntheta + 1);
     plFree2dGrid(xg, (PLINT)nr, (PLINT)ntheta + 1);
     plFree2dGrid(yg, (PLINT)nr, (PLINT)ntheta + 1);
-    return sq_plot_end(ctx, &tmp);
+    return sq_plot_end(ctx, &tmp, SQ_OK);
 }
 
 sq_status sq_plot_annulus_grid(sq_ctx *ctx, const char *path, double r_inner, double r_outer,
@@ -153,14 +153,12 @@ static sq_status map_once(sq_ctx *ctx, const char *path, const sq_plot_axes *axe
     }
     PLFLT clevel[SQ_PLOT_LEVELS];
     levels(isfinite(lo) ? lo : 0, isfinite(hi) ? hi : 1, clevel);
-    PLFLT *xv = malloc(nx * sizeof(PLFLT)), *yv = malloc(ny * sizeof(PLFLT));
+    PLFLT *xv = sq_malloc(ctx, nx, sizeof(PLFLT));
+    PLFLT *yv = xv ? sq_malloc(ctx, ny, sizeof(PLFLT)) : NULL;
     if (!xv || !yv) {
         free(xv);
-        free(yv);
         plFree2dGrid(zz, (PLINT)nx, (PLINT)ny);
-        plend1();
-        sq_output_abort(&tmp);
-        return sq_error(ctx, SQ_ERR_NOMEM, "out of memory");
+        return sq_plot_end(ctx, &tmp, SQ_ERR_NOMEM);
     }
     for (size_t i = 0; i < nx; i++)
         xv[i] = x[i];
@@ -189,7 +187,7 @@ static sq_status map_once(sq_ctx *ctx, const char *path, const sq_plot_axes *axe
     free(xv);
     free(yv);
     plFree2dGrid(zz, (PLINT)nx, (PLINT)ny);
-    return sq_plot_end(ctx, &tmp);
+    return sq_plot_end(ctx, &tmp, SQ_OK);
 }
 
 sq_status sq_plot_map(sq_ctx *ctx, const char *path, const sq_plot_axes *axes, const double *x,

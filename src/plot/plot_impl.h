@@ -11,11 +11,12 @@
  * process-wide plot lock is held until sq_plot_end, which must follow. */
 sq_status sq_plot_begin(sq_ctx *ctx, const char *path, int width, int height, int nx, int ny,
                         sq_output *tmp);
-/* Finish the stream and rename the file into place. */
-sq_status sq_plot_end(sq_ctx *ctx, sq_output *tmp);
+/* Finish the stream and release the plot lock; rename the file into place when `drawn` is
+ * SQ_OK and PLplot reported no misuse, else remove it and return the failure. */
+sq_status sq_plot_end(sq_ctx *ctx, sq_output *tmp, sq_status drawn);
 
 /* The .svg twin of a .png path when the context asks for SVG copies, else NULL (free it). */
-char *sq_plot_svg_twin(const sq_ctx *ctx, const char *path);
+char *sq_plot_svg_twin(sq_ctx *ctx, const char *path);
 
 /* The body of a public plot function: return the status of `draw` (an expression in the
  * path variable P) for path, drawn again for its .svg twin when the context asks. */
