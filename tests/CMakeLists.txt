@@ -41,7 +41,8 @@ if(VALGRIND)
     get_filename_component(name ${src} NAME_WE)
     if(name MATCHES "_alloc$")
       add_test(NAME memcheck_${name} COMMAND ${VALGRIND} --quiet --leak-check=full
-        --errors-for-leak-kinds=definite,indirect --error-exitcode=1 $<TARGET_FILE:${name}>)
+        --errors-for-leak-kinds=definite,indirect --error-exitcode=1
+        --suppressions=${CMAKE_CURRENT_SOURCE_DIR}/valgrind.supp $<TARGET_FILE:${name}>)
     endif()
   endforeach()
 endif()
