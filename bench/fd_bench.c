@@ -94,7 +94,7 @@ int main(int argc, char **argv)
     sq_fd_nearest(m, 0.12, 0.5, &l.i, &l.j, &l.unknown);
     sq_fd_nearest(m, 0.133, 0, &p.i, &p.j, &p.unknown);
     sq_fd_problem pb = {0};
-    sq_fd_transient_defaults(&pb.transient);
+    sq_fd_respond_defaults(&pb.transient);
     pb.loads = &l;
     pb.nloads = 1;
     pb.probes = &p;
@@ -107,12 +107,12 @@ int main(int argc, char **argv)
     pb.transient.time_step = 1.0 / om;
     pb.transient.duration = (double)steps * pb.transient.time_step;
     l.width = 20 * pb.transient.time_step;
-    sq_fd_response r;
+    sq_fd_respond_result r;
     chunks ch = {0, 0, 0, steps, 0};
     sq_ctx_set_progress(ctx, on_progress, &ch);
     double c0 = cpu_seconds(), t0 = omp_get_wtime();
     ch.last = t0;
-    sq_status st = sq_fd_respond(ctx, m, &pb, om, &r);
+    sq_status st = sq_fd_respond_run(ctx, m, &pb, om, &r);
     double t = omp_get_wtime() - t0, cpu = (cpu_seconds() - c0) / omp_get_max_threads();
     if (st != SQ_OK) {
         fprintf(stderr, "%s\n", sq_ctx_last_error(ctx));
@@ -132,7 +132,7 @@ int main(int argc, char **argv)
            "%.3g node updates/s (24 B each)\n", bw, bw_cpu, bw / 24, bw_cpu / 24);
     printf("bound / achieved: wall %.2f (fastest stretch; whole run %.2f), CPU time %.2f\n",
            bw / 24 / best, bw / 24 / upd, bw_cpu / 24 / upd_cpu);
-    sq_fd_response_free(&r);
+    sq_fd_respond_result_free(&r);
     sq_fd_free(m);
     sq_ctx_free(ctx);
     return 0;

@@ -86,10 +86,10 @@ int sq_cli_human(const sq_cli *cli);
 
 /* The report every plate-mode method shares (cli/modes_report.c): a table for people,
  * or {"method": ..., "modes": [...], "rigid_body_modes": [...]} with --json, and
- * modes.csv in --out.  Returns an exit code. */
+ * modes.json in --out.  Returns an exit code. */
 #include "squeal/sq_plate.h"
 int sq_cli_report_plate_modes(sq_cli *cli, const char *method, const char *title,
-                              const sq_plate_modes *modes);
+                              const sq_plate_result *modes);
 /* --count N and --fmax HZ of "squeal modes" (every method) over the defaults in *count and
  * *fmax_hz: --fmax alone is every mode up to it (count 0), both the lowest N of those
  * (cli/cmd_modes.c); exit code. */

@@ -7,38 +7,9 @@
 #include "cli.h"
 #include "squeal/sq_core.h"
 
-static int write_pairs_csv(sq_cli *cli, const sq_fit_result *r)
+static int report(sq_cli *cli, const sq_plate_fit_result *r)
 {
-    char *path = sq_cli_out_path(cli, "fit.csv");
-    if (!path)
-        return sq_cli_fail(cli, SQ_ERR_IO);
-    static const char *const header[] = {"measured_hz", "model_hz", "nodal_diameters",
-                                         "nodal_circles", "deviation_percent"};
-    double *data = calloc(r->npairs * 5 + 1, sizeof *data);
-    if (!data) {
-        free(path);
-        return sq_cli_fail(cli, SQ_ERR_NOMEM);
-    }
-    for (size_t i = 0; i < r->npairs; i++) {
-        const sq_fit_pair *p = &r->pairs[i];
-        double row[5] = {p->measured_hz, p->model.frequency_hz, p->model.nodal_diameters,
-                         p->model.nodal_circles, p->deviation_percent};
-        memcpy(data + 5 * i, row, sizeof row);
-    }
-    char comment[160];
-    snprintf(comment, sizeof comment, "equivalent plate: %s = %.8g %s; rms deviation %.4f %%",
-             r->parameter == SQ_FIT_THICKNESS ? "thickness" : "youngs_modulus", r->fitted_value,
-             r->parameter == SQ_FIT_THICKNESS ? "m" : "Pa", r->rms_percent);
-    sq_table t = {r->npairs, 5, header, data};
-    sq_status s = sq_csv_write(cli->ctx, path, &t, comment);
-    free(data);
-    free(path);
-    return sq_cli_fail(cli, s);
-}
-
-static int report(sq_cli *cli, const sq_fit_result *r)
-{
-    int thickness = r->parameter == SQ_FIT_THICKNESS;
+    int thickness = r->parameter == SQ_PLATE_FIT_THICKNESS;
     if (cli->json || cli->out_dir) {
         cJSON *doc = cJSON_CreateObject();
         cJSON_AddStringToObject(doc, "parameter", thickness ? "thickness" : "youngs_modulus");
@@ -50,7 +21,7 @@ static int report(sq_cli *cli, const sq_fit_result *r)
         sq_cli_json_number(doc, "objective", r->objective);
         cJSON *pairs = cJSON_AddArrayToObject(doc, "pairs");
         for (size_t i = 0; i < r->npairs; i++) {
-            const sq_fit_pair *p = &r->pairs[i];
+            const sq_plate_fit_pair *p = &r->pairs[i];
             cJSON *o = cJSON_CreateObject();
             sq_cli_json_number(o, "measured_hz", p->measured_hz);
             sq_cli_json_number(o, "model_hz", p->model.frequency_hz);
@@ -74,7 +45,7 @@ static int report(sq_cli *cli, const sq_fit_result *r)
     printf("%5s %12s %12s %4s %4s %12s\n", "pair", "measured_hz", "model_hz", "n", "s",
            "deviation_%");
     for (size_t i = 0; i < r->npairs; i++) {
-        const sq_fit_pair *p = &r->pairs[i];
+        const sq_plate_fit_pair *p = &r->pairs[i];
         printf("%5zu %12.1f %12.1f %4d %4d %+12.2f\n", i + 1, p->measured_hz, p->model.frequency_hz,
                p->model.nodal_diameters, p->model.nodal_circles, p->deviation_percent);
     }
@@ -88,38 +59,41 @@ static int run(sq_cli *cli)
     if (!measured)
         return sq_cli_usage_error(cli, "--measured FILE is required (CSV: frequency_hz[,nodal_diameters,nodal_circles])");
     const char *param = sq_cli_opt(cli, "parameter");
-    sq_fit_parameter which = SQ_FIT_THICKNESS;
-    if (param && strcmp(param, "youngs_modulus") == 0)
-        which = SQ_FIT_YOUNGS_MODULUS;
-    else if (param && strcmp(param, "thickness") != 0)
+    int which = -1;
+    for (int k = 0; param && sq_plate_fit_parameter_names[k]; k++)
+        if (strcmp(param, sq_plate_fit_parameter_names[k]) == 0)
+            which = k;
+    if (param && which < 0)
         return sq_cli_usage_error(cli, "--parameter %s: accepted: thickness | youngs_modulus", param);
     int code = sq_cli_load_config(cli, cli->args[0]);
     if (code)
         return code;
     sq_disc disc;
+    sq_plate_fit_options opt;
     sq_disc_load(cli->cfg, &disc);
+    sq_plate_fit_config(cli->cfg, &opt);
     if ((code = sq_cli_finish_config(cli)))
         return code;
-    sq_measured_mode *meas;
+    if (param)
+        opt.parameter = (sq_plate_fit_parameter)which;
+    sq_plate_measured *meas;
     size_t n;
-    sq_status s = sq_measured_load(cli->ctx, measured, &meas, &n);
+    sq_status s = sq_plate_measured_load(cli->ctx, measured, &meas, &n);
     if (s != SQ_OK)
         return sq_cli_fail(cli, s);
-    sq_fit_result r;
-    s = sq_plate_fit(cli->ctx, &disc, which, meas, n, measured, &r);
+    sq_plate_fit_result r;
+    s = sq_plate_fit_run(cli->ctx, &disc, &opt, meas, n, measured, &r);
     free(meas);
-    if (s != SQ_OK)
-        return sq_cli_fail(cli, s);
-    code = cli->out_dir ? write_pairs_csv(cli, &r) : 0;
-    if (!code)
-        code = report(cli, &r);
-    sq_fit_result_free(&r);
+    if (s == SQ_OK && cli->out_dir)
+        s = sq_plate_fit_write(cli->ctx, cli->out_dir, &r);
+    code = s == SQ_OK ? report(cli, &r) : sq_cli_fail(cli, s);
+    sq_plate_fit_result_free(&r);
     return code;
 }
 
 static const sq_cli_option options[] = {
     {"measured", 1, 0, "CSV of measured frequencies: frequency_hz[,nodal_diameters,nodal_circles]"},
-    {"parameter", 1, 0, "thickness (default) | youngs_modulus"},
+    {"parameter", 1, 0, "thickness (default) | youngs_modulus; overrides [fit] parameter"},
     {NULL, 0, 0, NULL},
 };
 

@@ -1,95 +1,18 @@
 /* cmd_modes.c: "squeal modes": natural modes of the rotor by the exact plate solution
  * (analytic), finite differences (fd) or finite elements (fe). */
-#include <math.h>
-#ifdef __GLIBC__
-#include <malloc.h>
-#endif
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "cli.h"
 #include "squeal/sq_core.h"
-#include "squeal/sq_plot.h"
 
 /* The fd and fe methods live in cli/modes_fd.c and cli/modes_fe.c. */
 int sq_modes_run_fd(sq_cli *cli);
 int sq_modes_run_fe(sq_cli *cli);
-
-/* Mode shapes W(r) cos(n theta) of the first modes on the disc, one panel each. */
-static int plot_shapes(sq_cli *cli, const sq_disc *disc, const sq_plate_modes *modes)
-{
-    enum { NR = 40, NT = 96, MAXP = 9 };
-    size_t np = modes->count < MAXP ? modes->count : MAXP;
-    if (np == 0)
-        return 0;
-    char *path = sq_cli_out_path(cli, "mode_shapes.png");
-    double *field = calloc(np * NR * NT, sizeof *field);
-    sq_plot_annulus_panel panels[MAXP];
-    char titles[MAXP][64];
-    if (!path || !field) {
-        free(path);
-        free(field);
-        return sq_cli_fail(cli, path ? SQ_ERR_NOMEM : SQ_ERR_IO);
-    }
-    for (size_t p = 0; p < np; p++) {
-        const sq_plate_mode *m = &modes->modes[p];
-        for (int i = 0; i < NR; i++) {
-            double r = disc->inner_radius + (disc->outer_radius - disc->inner_radius) * i / (NR - 1);
-            double w = sq_plate_mode_shape(m, disc, r);
-            for (int j = 0; j < NT; j++)
-                field[(p * NR + i) * NT + j] = w * cos(m->nodal_diameters * 2 * SQ_PI * j / NT);
-        }
-        snprintf(titles[p], sizeof titles[p], "%.1f Hz  (n, s) = (%d, %d)", m->frequency_hz,
-                 m->nodal_diameters, m->nodal_circles);
-        panels[p].title = titles[p];
-        panels[p].value = field + p * NR * NT;
-    }
-    sq_status s = sq_plot_annulus_grid(cli->ctx, path, disc->inner_radius, disc->outer_radius, NR,
-                                       NT, panels, np);
-    free(field);
-    free(path);
-    return sq_cli_fail(cli, s);
-}
-
-/* Radial shapes W(r) of every mode (unit maximum) on 101 radii: radial_shapes.csv. */
-static int write_radial_shapes(sq_cli *cli, const sq_disc *disc, const sq_plate_modes *modes)
-{
-    enum { NR = 101 };
-    size_t ncols = modes->count + 1;
-    char *path = sq_cli_out_path(cli, "radial_shapes.csv");
-    double *data = calloc(NR * ncols, sizeof *data);
-    char **names = calloc(ncols, sizeof *names);
-    int code = !path ? sq_cli_fail(cli, SQ_ERR_IO) : (!data || !names) ? sq_cli_fail(cli, SQ_ERR_NOMEM) : 0;
-    for (size_t j = 0; !code && j < ncols; j++) {
-        char name[64];
-        if (j == 0)
-            snprintf(name, sizeof name, "radius_m");
-        else
-            snprintf(name, sizeof name, "mode_%zu_n%d_s%d", j, modes->modes[j - 1].nodal_diameters,
-                     modes->modes[j - 1].nodal_circles);
-        names[j] = sq_strdup(name);
-        if (!names[j])
-            code = sq_cli_fail(cli, SQ_ERR_NOMEM);
-    }
-    for (int i = 0; !code && i < NR; i++) {
-        double r = disc->inner_radius + (disc->outer_radius - disc->inner_radius) * i / (NR - 1);
-        data[i * ncols] = r;
-        for (size_t j = 1; j < ncols; j++)
-            data[i * ncols + j] = sq_plate_mode_shape(&modes->modes[j - 1], disc, r);
-    }
-    if (!code) {
-        sq_table t = {NR, ncols, (const char *const *)names, data};
-        code = sq_cli_fail(cli, sq_csv_write(cli->ctx, path, &t,
-                                             "radial mode shapes W(r), unit maximum; w = W(r) cos(n theta)"));
-    }
-    for (size_t j = 0; names && j < ncols; j++)
-        free(names[j]);
-    free(names);
-    free(data);
-    free(path);
-    return code;
-}
 
 int sq_cli_mode_range(sq_cli *cli, size_t *count_out, double *fmax_hz)
 {
@@ -108,18 +31,22 @@ int sq_cli_mode_range(sq_cli *cli, size_t *count_out, double *fmax_hz)
 static int run_analytic(sq_cli *cli)
 {
     sq_disc disc;
+    sq_plate_options opt;
     sq_disc_load(cli->cfg, &disc);
+    sq_plate_config(cli->cfg, &opt);
     int code = sq_cli_finish_config(cli);
     if (code)
         return code;
-    sq_plate_options opt;
-    sq_plate_defaults(&opt);
     if ((code = sq_cli_mode_range(cli, &opt.count, &opt.fmax_hz)))
         return code;
-    sq_plate_modes modes;
-    sq_status s = sq_plate_modes_exact(cli->ctx, &disc, &opt, &modes);
-    if (s != SQ_OK)
+    sq_plate_result modes;
+    sq_status s = sq_plate_run(cli->ctx, &disc, &opt, &modes);
+    if (s == SQ_OK && cli->out_dir)
+        s = sq_plate_write(cli->ctx, cli->out_dir, &modes);
+    if (s != SQ_OK) {
+        sq_plate_result_free(&modes);
         return sq_cli_fail(cli, s);
+    }
     char title[512];
     int solid = disc.inner_radius == 0;
     snprintf(title, sizeof title,
@@ -130,11 +57,7 @@ static int run_analytic(sq_cli *cli)
              disc.outer_radius, disc.thickness, disc.material.youngs_modulus,
              disc.material.poisson_ratio, disc.material.density);
     code = sq_cli_report_plate_modes(cli, "analytic", title, &modes);
-    if (!code && cli->out_dir)
-        code = write_radial_shapes(cli, &disc, &modes);
-    if (!code && cli->out_dir)
-        code = plot_shapes(cli, &disc, &modes);
-    sq_plate_modes_free(&modes);
+    sq_plate_result_free(&modes);
     return code;
 }
 
@@ -184,7 +107,8 @@ const sq_cli_command sq_cmd_modes = {
     "modes",
     "natural frequencies and mode shapes of the rotor",
     "CONFIG [--method analytic|fd|fe] [--count N] [--fmax HZ] [--json] [--out DIR]",
-    "Reads [disc] and [material] (and [grid] for fd, [mesh] for fe).  --out writes\n"
+    "Reads [disc] and [material] (and [grid] for fd, [mesh] for fe); analytic and fd also\n"
+    "read the optional [modes] count, fmax_hz and max_diameters.  --out writes\n"
     "modes.csv (frequency_hz, nodal_diameters, nodal_circles, lambda2), modes.json and, for\n"
     "the analytic method, radial_shapes.csv (radius_m, W of each mode) and mode_shapes.png.",
     options,

@@ -1,6 +1,6 @@
-/* modes_report.c: the table, JSON and CSV of a list of plate modes (analytic and FD). */
+/* modes_report.c: the table and JSON of a list of plate modes (analytic and FD); the library
+ * writes their CSV files (sq_plate_write). */
 #include <stdio.h>
-#include <stdlib.h>
 
 #include "cli.h"
 #include "squeal/sq_core.h"
@@ -16,42 +16,9 @@ static cJSON *mode_json(const sq_plate_mode *m)
     return o;
 }
 
-static int write_csv(sq_cli *cli, const sq_plate_modes *modes)
-{
-    char *path = sq_cli_out_path(cli, "modes.csv");
-    if (!path)
-        return sq_cli_fail(cli, SQ_ERR_IO);
-    static const char *const header[] = {"mode", "frequency_hz", "nodal_diameters",
-                                         "nodal_circles", "lambda2", "multiplicity"};
-    double *data = calloc(modes->count ? modes->count * 6 : 1, sizeof *data);
-    if (!data) {
-        free(path);
-        return sq_cli_fail(cli, SQ_ERR_NOMEM);
-    }
-    for (size_t i = 0; i < modes->count; i++) {
-        const sq_plate_mode *m = &modes->modes[i];
-        double row[6] = {(double)(i + 1), m->frequency_hz, m->nodal_diameters, m->nodal_circles,
-                         m->lambda2, m->multiplicity};
-        for (int j = 0; j < 6; j++)
-            data[i * 6 + j] = row[j];
-    }
-    sq_table t = {modes->count, 6, header, data};
-    sq_status s = sq_csv_write(cli->ctx, path, &t,
-                               "natural modes; lambda2 = omega a^2 sqrt(rho h / D); modes with "
-                               "nodal diameters > 0 are double (sine and cosine), listed once");
-    free(data);
-    free(path);
-    return sq_cli_fail(cli, s);
-}
-
 int sq_cli_report_plate_modes(sq_cli *cli, const char *method, const char *title,
-                              const sq_plate_modes *modes)
+                              const sq_plate_result *modes)
 {
-    if (cli->out_dir) {
-        int code = write_csv(cli, modes);
-        if (code)
-            return code;
-    }
     if (cli->json || cli->out_dir) {
         cJSON *doc = cJSON_CreateObject();
         cJSON_AddStringToObject(doc, "method", method);

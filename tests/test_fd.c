@@ -10,23 +10,23 @@
 static const sq_disc rotor = {0.045, 0.133, 0.012, SQ_EDGE_CLAMPED, SQ_EDGE_FREE,
                               {1.2e11, 0.211, 7200}};
 
-static sq_plate_modes fd_modes(sq_ctx *ctx, const sq_disc *d, size_t nr, size_t nt, size_t count)
+static sq_plate_result fd_modes(sq_ctx *ctx, const sq_disc *d, size_t nr, size_t nt, size_t count)
 {
     sq_fd_grid g = {nr, nt};
     sq_fd_model *m = NULL;
-    sq_plate_modes md = {0};
+    sq_plate_result md = {0};
     SQ_CHECK_STATUS(sq_fd_create(ctx, d, &g, &m), SQ_OK, ctx);
     sq_plate_options o;
     sq_plate_defaults(&o);
     o.count = count;
     if (m)
-        SQ_CHECK_STATUS(sq_fd_modes(ctx, m, &o, &md), SQ_OK, ctx);
+        SQ_CHECK_STATUS(sq_fd_modes_run(ctx, m, &o, &md), SQ_OK, ctx);
     sq_fd_free(m);
     return md;
 }
 
 /* Frequency of the mode labelled (n, s), or NAN. */
-static double freq_of(const sq_plate_modes *md, int n, int s)
+static double freq_of(const sq_plate_result *md, int n, int s)
 {
     for (size_t k = 0; k < md->count; k++)
         if (md->modes[k].nodal_diameters == n && md->modes[k].nodal_circles == s)
@@ -141,7 +141,7 @@ int main(void)
     /* 1. Thesis rotor, clamped-free: spacings halve 11 x 32 -> 21 x 64 -> 41 x 128. */
     const int lab[4][2] = {{0, 0}, {1, 0}, {2, 0}, {3, 0}};
     const double exact[4] = {951.3, 960.7, 1175.6, 1865.3}; /* REFERENCES.md, thesis rotor */
-    sq_plate_modes g1 = fd_modes(ctx, &rotor, 11, 32, 10), g2 = fd_modes(ctx, &rotor, 21, 64, 10),
+    sq_plate_result g1 = fd_modes(ctx, &rotor, 11, 32, 10), g2 = fd_modes(ctx, &rotor, 21, 64, 10),
                    g3 = fd_modes(ctx, &rotor, 41, 128, 10);
     for (int k = 0; k < 4; k++) {
         double f1 = freq_of(&g1, lab[k][0], lab[k][1]), f2 = freq_of(&g2, lab[k][0], lab[k][1]),
@@ -159,7 +159,7 @@ int main(void)
     sq_disc half = {0.5, 1.0, 0.01, SQ_EDGE_CLAMPED, SQ_EDGE_FREE, {2e11, 0.3, 7800}};
     const double l2[5] = {13.0243, 13.2898, 14.7038, 18.5620, 85.0328};
     const int hl[5][2] = {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {0, 1}};
-    sq_plate_modes h2 = fd_modes(ctx, &half, 21, 64, 30), h3 = fd_modes(ctx, &half, 41, 128, 30);
+    sq_plate_result h2 = fd_modes(ctx, &half, 21, 64, 30), h3 = fd_modes(ctx, &half, 41, 128, 30);
     for (int k = 0; k < 5; k++) {
         double a2 = NAN, a3 = NAN;
         for (size_t q = 0; q < h2.count; q++)
@@ -172,7 +172,7 @@ int main(void)
         SQ_CHECK_REL((a2 - l2[k]) / (a3 - l2[k]), 4.0, 0.15, "error ratio 4 on halving");
     }
 
-    /* 3. Other edges against the exact Bessel solution (sq_plate_modes_exact). */
+    /* 3. Other edges against the exact Bessel solution (sq_plate_run). */
     const sq_edge edges[3][2] = {{SQ_EDGE_CLAMPED, SQ_EDGE_SIMPLY_SUPPORTED},
                                  {SQ_EDGE_SIMPLY_SUPPORTED, SQ_EDGE_FREE},
                                  {SQ_EDGE_FREE, SQ_EDGE_FREE}};
@@ -183,17 +183,17 @@ int main(void)
         sq_plate_options o;
         sq_plate_defaults(&o);
         o.count = 6;
-        sq_plate_modes ex, fd = fd_modes(ctx, &d, 41, 128, 12);
-        SQ_CHECK_STATUS(sq_plate_modes_exact(ctx, &d, &o, &ex), SQ_OK, ctx);
+        sq_plate_result ex, fd = fd_modes(ctx, &d, 41, 128, 12);
+        SQ_CHECK_STATUS(sq_plate_run(ctx, &d, &o, &ex), SQ_OK, ctx);
         for (size_t k = 0; k < ex.count; k++) {
             double f = freq_of(&fd, ex.modes[k].nodal_diameters, ex.modes[k].nodal_circles);
-            SQ_CHECK_REL(f, ex.modes[k].frequency_hz, 0.01, "sq_plate_modes_exact, same edges");
+            SQ_CHECK_REL(f, ex.modes[k].frequency_hz, 0.01, "sq_plate_run, same edges");
         }
         if (e == 2)
             SQ_CHECK(fd.rigid_count == 2 && ex.rigid_count >= 2,
                      "free-free: translation and tilt are rigid");
-        sq_plate_modes_free(&ex);
-        sq_plate_modes_free(&fd);
+        sq_plate_result_free(&ex);
+        sq_plate_result_free(&fd);
     }
 
     /* 3b. A small free hole: no ghost rings inside r = b, so dr > b / 1.5 is allowed (21 nodes:
@@ -206,22 +206,22 @@ int main(void)
         sq_plate_options o;
         sq_plate_defaults(&o);
         o.count = 4;
-        sq_plate_modes ex, c1 = fd_modes(ctx, &hole, 21, 64, 8);
-        sq_plate_modes c2 = fd_modes(ctx, &hole, 41, 128, 8);
-        SQ_CHECK_STATUS(sq_plate_modes_exact(ctx, &hole, &o, &ex), SQ_OK, ctx);
+        sq_plate_result ex, c1 = fd_modes(ctx, &hole, 21, 64, 8);
+        sq_plate_result c2 = fd_modes(ctx, &hole, 41, 128, 8);
+        SQ_CHECK_STATUS(sq_plate_run(ctx, &hole, &o, &ex), SQ_OK, ctx);
         for (size_t k = 0; k < ex.count; k++) {
             int n = ex.modes[k].nodal_diameters, sc = ex.modes[k].nodal_circles;
             double fe = ex.modes[k].frequency_hz;
             SQ_CHECK_REL(freq_of(&c2, n, sc), fe, 0.01,
-                         "sq_plate_modes_exact, free-free, b/a = 0.04");
+                         "sq_plate_run, free-free, b/a = 0.04");
             /* (0, 1) falls 9x (-0.29%, -0.032%): its h^2 term nearly cancels, no clean ratio */
             if (n >= 1)
                 SQ_CHECK_REL((freq_of(&c1, n, sc) - fe) / (freq_of(&c2, n, sc) - fe), 4.0, 0.15,
                              "small free hole: error ratio 4 on halving");
         }
-        sq_plate_modes_free(&ex);
-        sq_plate_modes_free(&c1);
-        sq_plate_modes_free(&c2);
+        sq_plate_result_free(&ex);
+        sq_plate_result_free(&c1);
+        sq_plate_result_free(&c2);
     }
 
     /* 4. The decomposition and the stability limit against the assembled operator. */
@@ -242,11 +242,11 @@ int main(void)
     SQ_CHECK_STATUS(sq_fd_create(ctx, &solid, &g, &m), SQ_ERR_INPUT, ctx);
     SQ_CHECK(strstr(sq_ctx_last_error(ctx), "annulus") != NULL, "message names the reason");
 
-    sq_plate_modes_free(&g1);
-    sq_plate_modes_free(&g2);
-    sq_plate_modes_free(&g3);
-    sq_plate_modes_free(&h2);
-    sq_plate_modes_free(&h3);
+    sq_plate_result_free(&g1);
+    sq_plate_result_free(&g2);
+    sq_plate_result_free(&g3);
+    sq_plate_result_free(&h2);
+    sq_plate_result_free(&h3);
     sq_ctx_free(ctx);
     SQ_TEST_DONE();
 }

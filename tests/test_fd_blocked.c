@@ -21,7 +21,7 @@ typedef struct {
 static void setup(const sq_fd_model *m, case_problem *c, size_t steps, double dt)
 {
     memset(c, 0, sizeof *c);
-    sq_fd_transient_defaults(&c->p.transient);
+    sq_fd_respond_defaults(&c->p.transient);
     double ro = m->disc.outer_radius, ri = m->disc.inner_radius, rm = 0.5 * (ri + ro);
     sq_fd_history h[3] = {SQ_FD_HALF_SINE, SQ_FD_CONSTANT, SQ_FD_HARMONIC};
     double r[3] = {rm, rm, ro}, ang[3] = {1.0, 1.0, 0.0}; /* loads 0 and 1 share a node */
@@ -56,7 +56,7 @@ static double max_diff(const double *a, const double *b, size_t n)
 
 static double worst = 0; /* largest difference seen, in units of the field's largest value */
 
-static void compare(const sq_fd_response *ref, const sq_fd_response *r, size_t field,
+static void compare(const sq_fd_respond_result *ref, const sq_fd_respond_result *r, size_t field,
                     const char *what)
 {
     SQ_CHECK(r->steps == ref->steps && r->nsamples == ref->nsamples && r->nsnap == ref->nsnap,
@@ -106,7 +106,7 @@ static void grid_case(sq_ctx *ctx, sq_edge inner, sq_edge outer, size_t nr, size
     sq_fd_model *m = make_case(ctx, inner, outer, nr, nt, steps, 0.9, &om, &c);
     if (!m)
         return;
-    sq_fd_response ref;
+    sq_fd_respond_result ref;
     omp_set_num_threads(1);
     SQ_CHECK_STATUS(sq_fd_respond_levels(ctx, m, &c.p, om, 1, &ref), SQ_OK, ctx);
     /* the probe on the held inner edge stays zero */
@@ -120,15 +120,15 @@ static void grid_case(sq_ctx *ctx, sq_edge inner, sq_edge outer, size_t nr, size
     for (int threads = 1; threads <= 3; threads++)
         for (size_t k = 0; k < sizeof levels / sizeof *levels; k++) {
             omp_set_num_threads(threads);
-            sq_fd_response r;
+            sq_fd_respond_result r;
             char what[160];
             snprintf(what, sizeof what, "%zu x %zu, edges %d/%d, %d threads, %zu steps a sweep",
                      nr, nt, (int)inner, (int)outer, threads, levels[k]);
             SQ_CHECK_STATUS(sq_fd_respond_levels(ctx, m, &c.p, om, levels[k], &r), SQ_OK, ctx);
             compare(&ref, &r, m->nr * m->nt, what);
-            sq_fd_response_free(&r);
+            sq_fd_respond_result_free(&r);
         }
-    sq_fd_response_free(&ref);
+    sq_fd_respond_result_free(&ref);
     sq_fd_free(m);
 }
 
@@ -143,7 +143,7 @@ static void overflow(sq_ctx *ctx)
     char want[256] = "";
     const size_t levels[] = {1, 4, 7, 32};
     for (size_t k = 0; k < sizeof levels / sizeof *levels; k++) {
-        sq_fd_response r;
+        sq_fd_respond_result r;
         /* half omega_max: the step, 1.5 times the true limit, is accepted */
         SQ_CHECK_STATUS(sq_fd_respond_levels(ctx, m, &c.p, 0.5 * om, levels[k], &r),
                         SQ_ERR_UNSTABLE, ctx);
@@ -183,14 +183,14 @@ static void progress(sq_ctx *ctx)
         for (int stop = 0; stop < 2; stop++) {
             progress_log pl = {0, 0, 1, stop};
             sq_ctx_set_progress(ctx, on_progress, &pl);
-            sq_fd_response r;
+            sq_fd_respond_result r;
             sq_status st = sq_fd_respond_levels(ctx, m, &c.p, om, levels[k], &r);
             SQ_CHECK(st == (stop ? SQ_ERR_INPUT : SQ_OK), "a cancel stops the run, else it runs");
             SQ_CHECK(pl.rising && pl.calls >= 2, "progress rises");
             /* the last report: within a block of the cancel, or of the end */
             SQ_CHECK(stop ? pl.last < 0.6 : pl.last > 0.97, "stops soon after a cancel");
             if (st == SQ_OK)
-                sq_fd_response_free(&r);
+                sq_fd_respond_result_free(&r);
         }
     sq_ctx_set_progress(ctx, NULL, NULL);
     sq_fd_free(m);

@@ -27,7 +27,7 @@ static void problem(const sq_fd_model *m, sq_fd_problem *p, sq_fd_load *l, sq_fd
     memset(p, 0, sizeof *p);
     memset(l, 0, sizeof *l);
     memset(pr, 0, sizeof *pr);
-    sq_fd_transient_defaults(&p->transient);
+    sq_fd_respond_defaults(&p->transient);
     l->history = h;
     l->magnitude = mag;
     l->width = 2e-5;
@@ -55,8 +55,8 @@ static double energy_drift(sq_ctx *ctx, const sq_fd_model *m, sq_fd_method metho
     p.transient.time_step = 0.9 * 2 / om;
     p.transient.duration = (double)steps * p.transient.time_step;
     p.transient.snapshots = steps + 1;
-    sq_fd_response r;
-    SQ_CHECK_STATUS(sq_fd_respond(ctx, m, &p, om, &r), SQ_OK, ctx);
+    sq_fd_respond_result r;
+    SQ_CHECK_STATUS(sq_fd_respond_run(ctx, m, &p, om, &r), SQ_OK, ctx);
     if (r.nsnap != steps + 1)
         return INFINITY;
     size_t n = m->n, nf = m->nr * m->nt;
@@ -94,12 +94,12 @@ static double energy_drift(sq_ctx *ctx, const sq_fd_model *m, sq_fd_method metho
     free(w1);
     free(aw);
     free(v);
-    sq_fd_response_free(&r);
+    sq_fd_respond_result_free(&r);
     return (emax - emin) / emax;
 }
 
 /* Largest |w| at the probe over samples [from, to). */
-static double probe_max(const sq_fd_response *r, size_t from, size_t to)
+static double probe_max(const sq_fd_respond_result *r, size_t from, size_t to)
 {
     double m = 0;
     for (size_t k = from; k < to && k < r->nsamples; k++)
@@ -123,11 +123,11 @@ static void stability(sq_ctx *ctx)
         p.transient.time_step = (k ? 1.01 : 0.99) * dtmax;
         p.transient.duration = 600 * p.transient.time_step;
         p.transient.snapshots = 0;
-        sq_fd_response r;
+        sq_fd_respond_result r;
         /* pass a 2% lower omega_max so that the library accepts the step 1% above the limit */
-        SQ_CHECK_STATUS(sq_fd_respond(ctx, m, &p, 0.98 * om, &r), SQ_OK, ctx);
+        SQ_CHECK_STATUS(sq_fd_respond_run(ctx, m, &p, 0.98 * om, &r), SQ_OK, ctx);
         ratio[k] = probe_max(&r, 500, 601) / probe_max(&r, 0, 100);
-        sq_fd_response_free(&r);
+        sq_fd_respond_result_free(&r);
     }
     printf("growth over 600 steps: %.3g at 0.99 dt_max, %.3g at 1.01 dt_max\n", ratio[0],
            ratio[1]);
@@ -135,15 +135,15 @@ static void stability(sq_ctx *ctx)
     SQ_CHECK(ratio[1] > 1e6, "1% above dt_max: grows");
     /* the step above the limit is refused, naming the limit */
     p.transient.time_step = 1.01 * dtmax;
-    sq_fd_response r;
-    SQ_CHECK_STATUS(sq_fd_respond(ctx, m, &p, om, &r), SQ_ERR_INPUT, ctx);
+    sq_fd_respond_result r;
+    SQ_CHECK_STATUS(sq_fd_respond_run(ctx, m, &p, om, &r), SQ_ERR_INPUT, ctx);
     SQ_CHECK(strstr(sq_ctx_last_error(ctx), "stability limit") != NULL, "message names the limit");
     p.transient.method = SQ_FD_NEWMARK; /* unconditionally stable: any step */
     p.transient.time_step = 5 * dtmax;
     p.transient.duration = 100 * p.transient.time_step;
-    SQ_CHECK_STATUS(sq_fd_respond(ctx, m, &p, om, &r), SQ_OK, ctx);
+    SQ_CHECK_STATUS(sq_fd_respond_run(ctx, m, &p, om, &r), SQ_OK, ctx);
     SQ_CHECK(r.max_abs < 1e-3, "Newmark at 5 dt_max stays bounded");
-    sq_fd_response_free(&r);
+    sq_fd_respond_result_free(&r);
     sq_fd_free(m);
 }
 
@@ -199,11 +199,11 @@ static void settles_on_static(sq_ctx *ctx)
     p.transient.time_step = 2e-5;
     p.transient.duration = 0.03;
     p.transient.snapshots = 0;
-    sq_fd_response r;
-    SQ_CHECK_STATUS(sq_fd_respond(ctx, m, &p, 0, &r), SQ_OK, ctx);
+    sq_fd_respond_result r;
+    SQ_CHECK_STATUS(sq_fd_respond_run(ctx, m, &p, 0, &r), SQ_OK, ctx);
     SQ_CHECK_REL(r.probe[r.nsamples - 1], w[pr.unknown], 1e-3,
                  "damped transient tends to the static solution (sq_fd_static)");
-    sq_fd_response_free(&r);
+    sq_fd_respond_result_free(&r);
     free(press);
     free(w);
     sq_fd_free(m);
@@ -219,8 +219,8 @@ static void hammer_spectrum(sq_ctx *ctx)
     l.width = 1e-4;
     p.transient.duration = 0.2;
     p.transient.snapshots = 0;
-    sq_fd_response r;
-    SQ_CHECK_STATUS(sq_fd_respond(ctx, m, &p, 0, &r), SQ_OK, ctx);
+    sq_fd_respond_result r;
+    SQ_CHECK_STATUS(sq_fd_respond_run(ctx, m, &p, 0, &r), SQ_OK, ctx);
     size_t nf = r.nsamples / 2 + 1;
     double *f = calloc(nf, sizeof *f), *a = calloc(nf, sizeof *a), pf[12], pa[12];
     double ds = r.time[1] - r.time[0];
@@ -230,8 +230,8 @@ static void hammer_spectrum(sq_ctx *ctx)
     sq_plate_defaults(&o);
     o.count = 0;
     o.fmax_hz = 0.5 / ds;
-    sq_plate_modes md;
-    SQ_CHECK_STATUS(sq_fd_modes(ctx, m, &o, &md), SQ_OK, ctx);
+    sq_plate_result md;
+    SQ_CHECK_STATUS(sq_fd_modes_run(ctx, m, &o, &md), SQ_OK, ctx);
     double bin = f[1];
     for (size_t k = 0; k < np; k++)
         printf("hammer peak %.2f Hz (bin %.2f Hz)\n", pf[k], f[1]);
@@ -242,10 +242,10 @@ static void hammer_spectrum(sq_ctx *ctx)
             best = fmin(best, fabs(pf[k] - md.modes[q].frequency_hz));
         SQ_CHECK(best < 0.5 * bin, "spectrum peak at an eigenfrequency of the FD operator");
     }
-    sq_plate_modes_free(&md);
+    sq_plate_result_free(&md);
     free(f);
     free(a);
-    sq_fd_response_free(&r);
+    sq_fd_respond_result_free(&r);
     sq_fd_free(m);
 }
 

@@ -2,7 +2,7 @@
  * for a thin annulus (h/a = 0.02, b/a = 0.5, inner edge clamped, outer free, nu = 0.3).
  * References: lambda^2 = 13.0243 (0,0), 13.2898 (1,0), 14.7038 (2,0), 18.5620 (3,0) from
  * the exact Bessel determinant (REFERENCES.md; Leissa, NASA SP-160, Table 2.30), and the
- * (n, s) labels of the analytic method (sq_plate_modes_exact).  A 3-D solid differs from
+ * (n, s) labels of the analytic method (sq_plate_run).  A 3-D solid differs from
  * Kirchhoff by O((h k)^2) shear and rotary inertia and by the clamp's local 3-D stiffening,
  * about 0.3 % here, so the finest mesh must land within 1 %. */
 // modules: fem plate
@@ -29,8 +29,8 @@ int main(void)
     sq_plate_options po;
     sq_plate_defaults(&po);
     po.count = NMODES;
-    sq_plate_modes exact;
-    SQ_CHECK_STATUS(sq_plate_modes_exact(ctx, &m.disc, &po, &exact), SQ_OK, ctx);
+    sq_plate_result exact;
+    SQ_CHECK_STATUS(sq_plate_run(ctx, &m.disc, &po, &exact), SQ_OK, ctx);
     int n_ref[NMODES], s_ref[NMODES], k = 0;
     for (size_t i = 0; i < exact.count && k < NMODES; i++)
         for (int rep = 0; rep < exact.modes[i].multiplicity && k < NMODES; rep++, k++) {
@@ -38,7 +38,7 @@ int main(void)
             s_ref[k] = exact.modes[i].nodal_circles;
             SQ_CHECK_REL(exact.modes[i].lambda2, lam2[k], 1e-5, "REFERENCES.md table");
         }
-    sq_plate_modes_free(&exact);
+    sq_plate_result_free(&exact);
     SQ_CHECK(k == NMODES, "analytic labels");
 
     const sq_mesh_options meshes[3] = {{2, 16, 1, 2}, {4, 32, 1, 2}, {8, 64, 2, 2}};

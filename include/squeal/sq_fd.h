@@ -20,8 +20,10 @@ typedef struct {
     size_t circumferential_nodes; /* >= 3 */
 } sq_fd_grid;
 
-/* Read [grid] radial_nodes (default 21, 5..2000) and circumferential_nodes (default 64,
- * 3..8192).  Problems are recorded in cfg. */
+/* The default grid: 21 radial x 64 circumferential nodes (the one place it is written). */
+void sq_fd_grid_defaults(sq_fd_grid *grid);
+/* Read [grid] radial_nodes (5..2000) and circumferential_nodes (3..8192), starting from
+ * sq_fd_grid_defaults.  Problems are recorded in cfg. */
 void sq_fd_grid_load(sq_config *cfg, sq_fd_grid *grid);
 
 /* Compressed sparse rows (0-based; int indices as UMFPACK's di interface takes them). */
@@ -52,7 +54,7 @@ typedef struct {
     double mass;             /* rho h, kg/m^2 */
 } sq_fd_model;
 
-/* Build the discrete operator.  A solid disc (inner_radius = 0) is refused with
+/* Build the discrete operator (free with sq_fd_free).  A solid disc (inner_radius = 0) is refused with
  * SQ_ERR_INPUT: the polar stencil is singular at r = 0 (see docs/fd.md). */
 sq_status sq_fd_create(sq_ctx *ctx, const sq_disc *disc, const sq_fd_grid *grid,
                        sq_fd_model **out);
@@ -73,11 +75,26 @@ size_t sq_fd_node_number(const sq_fd_model *model, size_t i, size_t j);
 /* Unknowns to the full nr x nt field (value[i * nt + j], zero on held edges). */
 void sq_fd_expand(const sq_fd_model *model, const double *u, double *field);
 
-/* Natural modes of the discrete operator, labelled (n, s) like the exact solution: n is the
- * Fourier harmonic, s the sign changes of the radial eigenvector.  opt as for
- * sq_plate_modes_exact (count and/or fmax_hz, max_diameters).  coef[] are zero. */
-sq_status sq_fd_modes(sq_ctx *ctx, const sq_fd_model *model, const sq_plate_options *opt,
-                      sq_plate_modes *out);
+/* ---- natural modes of the discrete operator: the plate's modes analysis on the grid ---- */
+
+/* Which modes are sought: as for the exact solution (count and/or fmax_hz, max_diameters). */
+typedef sq_plate_options sq_fd_modes_options;
+/* The modes found: the plate's result type, without shapes (has_shapes = 0, coef[] zero). */
+typedef sq_plate_result sq_fd_modes_result;
+
+/* sq_plate_defaults. */
+void sq_fd_modes_defaults(sq_fd_modes_options *opt);
+/* The optional [modes] section, as sq_plate_config reads it. */
+void sq_fd_modes_config(sq_config *cfg, sq_fd_modes_options *opt);
+/* Modes labelled (n, s) like the exact solution: n is the Fourier harmonic, s the sign
+ * changes of the radial eigenvector. */
+sq_status sq_fd_modes_run(sq_ctx *ctx, const sq_fd_model *model, const sq_fd_modes_options *opt,
+                          sq_fd_modes_result *result);
+/* Frees what a result holds (not the struct); NULL and a zeroed result are accepted. */
+void sq_fd_modes_result_free(sq_fd_modes_result *result);
+/* Into dir (created when missing): modes.csv, as sq_plate_write writes it. */
+sq_status sq_fd_modes_write(sq_ctx *ctx, const char *dir, const sq_fd_modes_result *result);
+
 /* Highest natural angular frequency of the discrete operator, rad/s: the explicit central
  * difference is stable for time steps dt <= 2 / omega_max. */
 sq_status sq_fd_omega_max(sq_ctx *ctx, const sq_fd_model *model, double *omega_max);
@@ -124,32 +141,43 @@ typedef struct {
     long unknown;          /* -1 on a held edge (always zero) */
 } sq_fd_probe;
 
+/* ---- forced transient response to the point loads: the respond analysis ---- */
+
 typedef enum { SQ_FD_CENTRAL_DIFFERENCE, SQ_FD_NEWMARK } sq_fd_method;
 extern const char *const sq_fd_method_names[]; /* "central_difference", "newmark", NULL */
 
+/* The [transient] options, with their defaults. */
 typedef struct {
-    double duration;       /* s */
-    double time_step;      /* s; 0 = default: at most 0.8 dt_max (central difference) */
-    sq_fd_method method;   /* explicit central difference or Newmark average acceleration */
-    double damping;        /* c in rho h w_tt + c w_t, N s/m^3 */
-    size_t snapshots;      /* deflection fields kept, evenly spaced (default 8) */
-    size_t max_samples;    /* probe samples kept (every k-th step), default 200000 */
-} sq_fd_transient;
+    double duration;       /* s; default 0.02 */
+    double time_step;      /* s; default 0: at most 0.8 dt_max (central difference) or
+                              duration / 20000 (Newmark) */
+    sq_fd_method method;   /* explicit central difference (default) or Newmark average
+                              acceleration */
+    double damping;        /* c in rho h w_tt + c w_t, N s/m^3; default 0 */
+    size_t snapshots;      /* deflection fields kept, evenly spaced; default 8 */
+    size_t max_samples;    /* probe samples kept (every k-th step; 0 = every step); default
+                              200000 (not read from the config) */
+} sq_fd_respond_options;
 
-void sq_fd_transient_defaults(sq_fd_transient *opt);
+/* The defaults quoted above: the one place they are written. */
+void sq_fd_respond_defaults(sq_fd_respond_options *opt);
+/* Read [transient] (keys, units and ranges: docs/fd.md), starting from sq_fd_respond_defaults.
+ * Problems are recorded in cfg. */
+void sq_fd_respond_config(sq_config *cfg, sq_fd_respond_options *opt);
 
-/* A forced-response problem as read from a config file. */
+/* A forced-response problem: the options, the loads and the probes. */
 typedef struct {
-    sq_fd_transient transient;
+    sq_fd_respond_options transient;
     size_t nloads;
     sq_fd_load *loads;
     size_t nprobes;
     sq_fd_probe *probes;
 } sq_fd_problem;
 
-/* Read [transient], every [load NAME] and [probe NAME], snapping positions to model's
- * nodes; table files are read now (relative to the config's directory).  Problems are
- * recorded in cfg; returns SQ_ERR_NOMEM or SQ_ERR_IO only for failures outside the file. */
+/* Read [transient] (sq_fd_respond_config), every [load NAME] and [probe NAME], snapping
+ * positions to model's nodes; table files are read now (relative to the config's
+ * directory).  Problems are recorded in cfg; returns SQ_ERR_NOMEM or SQ_ERR_IO only for
+ * failures outside the file.  Free with sq_fd_problem_free (also after a failure). */
 sq_status sq_fd_problem_load(sq_ctx *ctx, sq_config *cfg, const sq_fd_model *model,
                              sq_fd_problem *out);
 void sq_fd_problem_free(sq_fd_problem *problem);
@@ -161,10 +189,15 @@ void sq_fd_problem_pressure(const sq_fd_model *model, const sq_fd_problem *probl
 
 /* The time step the transient will use: the asked one, or the default.  Returns
  * SQ_ERR_INPUT naming the stability limit when an explicit step exceeds dt_max. */
-sq_status sq_fd_choose_step(sq_ctx *ctx, const sq_fd_transient *opt, double dt_max,
+sq_status sq_fd_choose_step(sq_ctx *ctx, const sq_fd_respond_options *opt, double dt_max,
                             double *dt, size_t *steps);
 
+/* Most spectrum peaks kept per probe (those above 5 % of the probe's largest amplitude). */
+#define SQ_FD_MAX_PEAKS 8
+
 typedef struct {
+    const sq_fd_model *model;     /* borrowed: the model and the problem the response is of, */
+    const sq_fd_problem *problem; /* which must outlive it (sq_fd_respond_write reads them) */
     double dt;             /* time step used, s */
     double dt_max;         /* explicit stability limit 2 / omega_max, s */
     size_t steps;          /* time steps taken */
@@ -176,13 +209,28 @@ typedef struct {
     double *snap_time;     /* nsnap, s */
     double *snap;          /* nsnap x (nr * nt) full fields, m */
     double max_abs;        /* largest |w| over all nodes and steps, m */
-} sq_fd_response;
+    size_t nfreq;          /* spectrum bins, nsamples / 2 + 1 (0 below 4 samples) */
+    double *freq;          /* nfreq, Hz */
+    double *amplitude;     /* nprobes x nfreq one-sided amplitude spectra (sq_fd_spectrum), m */
+    size_t *npeaks;        /* nprobes: peaks found (sq_fd_peaks; 0 without a spectrum) */
+    double *peak_hz;       /* nprobes x SQ_FD_MAX_PEAKS, by descending amplitude, Hz */
+    double *peak_m;        /* their amplitudes, m */
+    double *static_w;      /* when every load is constant: the static deflection D A w = p at
+                              the unknowns (sq_fd_static), m; else NULL */
+} sq_fd_respond_result;
 
-/* Integrate from rest (w = w_t = 0 at t = 0).  omega_max from sq_fd_omega_max, or 0 to
+/* Integrate from rest (w = w_t = 0 at t = 0), then the probes' spectra and peaks and, when
+ * every load is constant, the static solution.  omega_max from sq_fd_omega_max, or 0 to
  * compute it here. */
-sq_status sq_fd_respond(sq_ctx *ctx, const sq_fd_model *model, const sq_fd_problem *problem,
-                        double omega_max, sq_fd_response *out);
-void sq_fd_response_free(sq_fd_response *response);
+sq_status sq_fd_respond_run(sq_ctx *ctx, const sq_fd_model *model, const sq_fd_problem *problem,
+                            double omega_max, sq_fd_respond_result *result);
+/* Frees what a result holds (not the struct, nor the borrowed model and problem); NULL and a
+ * zeroed result are accepted. */
+void sq_fd_respond_result_free(sq_fd_respond_result *result);
+/* Into dir (created when missing): response.csv, spectrum.csv (with the peaks), response.png,
+ * spectrum.png, snapshots.png, field_NNNN.vtu and response.pvd (ParaView) and, when the
+ * static solution was found, static.csv and static.png. */
+sq_status sq_fd_respond_write(sq_ctx *ctx, const char *dir, const sq_fd_respond_result *result);
 
 /* One-sided amplitude spectrum of a uniformly sampled signal (mean removed, Hann window,
  * amplitude-corrected), by FFTW: nfreq = n / 2 + 1 values at k / (n dt) Hz. */

@@ -32,10 +32,13 @@ typedef struct {
     sq_material material;
 } sq_disc;
 
-/* Read [disc] and [material] (see README for keys, units and ranges).  Problems are
- * recorded in cfg (see sq_config_finish). */
+/* What [disc] may leave out: inner_edge = clamped, outer_edge = free.  The geometry and the
+ * material have no default (zero here; the loader requires them). */
+void sq_disc_defaults(sq_disc *disc);
+/* Read [disc] and [material] (see README for keys, units and ranges), starting from
+ * sq_disc_defaults.  Problems are recorded in cfg (see sq_config_finish). */
 void sq_disc_load(sq_config *cfg, sq_disc *disc);
-/* Read a [material] or [material NAME] section into m. */
+/* Read a [material] or [material NAME] section into m (every key required). */
 void sq_material_load(sq_config *cfg, const char *section, sq_material *m);
 
 /* Flexural rigidity D = E h^3 / (12 (1 - nu^2)), N m. */

@@ -1,5 +1,5 @@
-/* config.c: [transient], [load NAME] and [probe NAME] of "squeal respond" (keys, units and
- * ranges: docs/fd.md); positions are snapped to the nearest grid node. */
+/* config.c: [transient], [load NAME] and [probe NAME] of the respond analysis (keys, units
+ * and ranges: docs/fd.md); positions are snapped to the nearest grid node. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -38,13 +38,20 @@ static void position(sq_config *cfg, const sq_fd_model *m, const char *sec, doub
     *j = jj;
 }
 
+/* A copy of text from the library's allocator, NULL when out of memory. */
+static char *text_dup(sq_ctx *ctx, const char *text)
+{
+    size_t n = strlen(text) + 1;
+    char *s = sq_malloc(ctx, n, 1);
+    if (s)
+        memcpy(s, text, n);
+    return s;
+}
+
 static char *label_dup(sq_ctx *ctx, const char *sec)
 {
     const char *l = sq_config_section_label(sec);
-    char *s = sq_strdup(l ? l : sec);
-    if (!s)
-        sq_error(ctx, SQ_ERR_NOMEM, "fd: out of memory");
-    return s;
+    return text_dup(ctx, l ? l : sec);
 }
 
 static sq_status read_table(sq_ctx *ctx, sq_config *cfg, const char *sec, sq_fd_load *l)
@@ -52,9 +59,9 @@ static sq_status read_table(sq_ctx *ctx, sq_config *cfg, const char *sec, sq_fd_
     const char *file = NULL;
     if (sq_config_string(cfg, sec, "file", &file, 1, NULL) != 1)
         return SQ_OK;
-    char *path = file[0] == '/' ? sq_strdup(file) : sq_path_join(sq_config_dir(cfg), file);
+    char *path = file[0] == '/' ? text_dup(ctx, file) : sq_path_join(sq_config_dir(cfg), file);
     if (!path)
-        return sq_error(ctx, SQ_ERR_NOMEM, "fd: out of memory");
+        return SQ_ERR_NOMEM;
     sq_csv csv;
     sq_status st = sq_csv_read(ctx, path, &csv);
     if (st != SQ_OK) {
@@ -118,27 +125,32 @@ static sq_status load_one(sq_ctx *ctx, sq_config *cfg, const sq_fd_model *m, con
     return table ? read_table(ctx, cfg, sec, l) : SQ_OK;
 }
 
-sq_status sq_fd_problem_load(sq_ctx *ctx, sq_config *cfg, const sq_fd_model *m,
-                             sq_fd_problem *out)
+void sq_fd_respond_config(sq_config *cfg, sq_fd_respond_options *t)
 {
-    memset(out, 0, sizeof *out);
-    sq_fd_transient *t = &out->transient;
-    sq_fd_transient_defaults(t);
+    sq_fd_respond_defaults(t);
     sq_config_accept_section(cfg, "transient");
-    sq_config_real(cfg, "transient", "duration", &t->duration, SQ_POSITIVE_OR(0.02, "s"));
-    sq_config_real(cfg, "transient", "time_step", &t->time_step, SQ_POSITIVE_OR(0, "s"));
-    int method = SQ_FD_CENTRAL_DIFFERENCE;
-    sq_config_choice(cfg, "transient", "method", &method, 0, SQ_FD_CENTRAL_DIFFERENCE,
-                     sq_fd_method_names);
+    sq_config_real(cfg, "transient", "duration", &t->duration, SQ_POSITIVE_OR(t->duration, "s"));
+    sq_config_real(cfg, "transient", "time_step", &t->time_step,
+                   SQ_POSITIVE_OR(t->time_step, "s"));
+    int method = (int)t->method;
+    sq_config_choice(cfg, "transient", "method", &method, 0, method, sq_fd_method_names);
     t->method = (sq_fd_method)method;
-    sq_config_real(cfg, "transient", "damping", &t->damping, SQ_NONNEGATIVE_OR(0, "N s/m^3"));
-    long snaps = 8;
-    sq_config_int(cfg, "transient", "snapshots", &snaps, 0, 8, 0, 1000);
+    sq_config_real(cfg, "transient", "damping", &t->damping,
+                   SQ_NONNEGATIVE_OR(t->damping, "N s/m^3"));
+    long snaps = (long)t->snapshots;
+    sq_config_int(cfg, "transient", "snapshots", &snaps, 0, snaps, 0, 1000);
     t->snapshots = (size_t)snaps;
     if (t->time_step > t->duration)
         sq_config_problem(cfg, "transient", "time_step",
                           "time_step = %g s is longer than duration = %g s", t->time_step,
                           t->duration);
+}
+
+sq_status sq_fd_problem_load(sq_ctx *ctx, sq_config *cfg, const sq_fd_model *m,
+                             sq_fd_problem *out)
+{
+    memset(out, 0, sizeof *out);
+    sq_fd_respond_config(cfg, &out->transient);
     size_t nl = sq_config_count(cfg, "load"), np = sq_config_count(cfg, "probe");
     out->loads = sq_calloc(ctx, nl ? nl : 1, sizeof *out->loads);
     out->probes = sq_calloc(ctx, np ? np : 1, sizeof *out->probes);

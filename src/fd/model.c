@@ -7,12 +7,19 @@
 
 #include "fd_impl.h"
 
+void sq_fd_grid_defaults(sq_fd_grid *grid)
+{
+    grid->radial_nodes = 21;
+    grid->circumferential_nodes = 64;
+}
+
 void sq_fd_grid_load(sq_config *cfg, sq_fd_grid *grid)
 {
-    long nr = 21, nt = 64;
+    sq_fd_grid_defaults(grid);
+    long nr = (long)grid->radial_nodes, nt = (long)grid->circumferential_nodes;
     sq_config_accept_section(cfg, "grid");
-    sq_config_int(cfg, "grid", "radial_nodes", &nr, 0, 21, 5, 2000);
-    sq_config_int(cfg, "grid", "circumferential_nodes", &nt, 0, 64, 3, 8192);
+    sq_config_int(cfg, "grid", "radial_nodes", &nr, 0, nr, 5, 2000);
+    sq_config_int(cfg, "grid", "circumferential_nodes", &nt, 0, nt, 3, 8192);
     grid->radial_nodes = (size_t)nr;
     grid->circumferential_nodes = (size_t)nt;
 }
@@ -61,8 +68,7 @@ sq_status sq_fd_create(sq_ctx *ctx, const sq_disc *disc, const sq_fd_grid *grid,
     if (!(b > 0))
         return sq_error(ctx, SQ_ERR_INPUT,
                         "fd: the polar finite-difference grid needs an annulus (inner_radius > 0):"
-                        " its 1/r terms are singular at the centre of a solid disc; use "
-                        "--method analytic or fe for a solid disc");
+                        " its 1/r terms are singular at the centre of a solid disc");
     if (!(a > b) || grid->radial_nodes < 5 || grid->circumferential_nodes < 3)
         return sq_error(ctx, SQ_ERR_INPUT,
                         "fd: need outer_radius > inner_radius, radial_nodes >= 5 and "

@@ -94,10 +94,31 @@ static void fill_mode(const sq_fd_model *m, const cand *c, sq_plate_mode *md)
     md->k = sqrt(sqrt(lam));
 }
 
-sq_status sq_fd_modes(sq_ctx *ctx, const sq_fd_model *m, const sq_plate_options *opt,
-                      sq_plate_modes *out)
+void sq_fd_modes_defaults(sq_fd_modes_options *opt)
+{
+    sq_plate_defaults(opt);
+}
+
+void sq_fd_modes_config(sq_config *cfg, sq_fd_modes_options *opt)
+{
+    sq_plate_config(cfg, opt);
+}
+
+void sq_fd_modes_result_free(sq_fd_modes_result *result)
+{
+    sq_plate_result_free(result);
+}
+
+sq_status sq_fd_modes_write(sq_ctx *ctx, const char *dir, const sq_fd_modes_result *result)
+{
+    return sq_plate_write(ctx, dir, result); /* has_shapes = 0: modes.csv alone */
+}
+
+sq_status sq_fd_modes_run(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_modes_options *opt,
+                          sq_fd_modes_result *out)
 {
     memset(out, 0, sizeof *out);
+    out->disc = m->disc;
     size_t nu = m->nu;
     int nmax = (int)(m->nt / 2);
     if (opt->max_diameters >= 0 && opt->max_diameters < nmax)
@@ -159,11 +180,8 @@ sq_status sq_fd_modes(sq_ctx *ctx, const sq_fd_model *m, const sq_plate_options 
             out->rigid_count = nrigid;
         }
     }
-    if (st != SQ_OK) {
-        free(out->modes);
-        free(out->rigid);
-        memset(out, 0, sizeof *out);
-    }
+    if (st != SQ_OK)
+        sq_plate_result_free(out);
     free(work);
     free(cs);
     return st;

@@ -267,7 +267,7 @@ sq_status sq_fd_build_radial(sq_ctx *ctx, sq_fd_model *m)
 {
     long nr = (long)m->nr;
     size_t next = m->nr + 4;
-    form *W = calloc(next, sizeof *W), *L = calloc(next, sizeof *L);
+    form *W = sq_calloc(ctx, next, sizeof *W), *L = sq_calloc(ctx, next, sizeof *L);
     if (!W || !L) {
         free(W);
         free(L);

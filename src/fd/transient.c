@@ -16,7 +16,7 @@ const char *const sq_fd_history_names[] = {"constant", "step", "harmonic", "half
                                            NULL};
 const char *const sq_fd_method_names[] = {"central_difference", "newmark", NULL};
 
-void sq_fd_transient_defaults(sq_fd_transient *opt)
+void sq_fd_respond_defaults(sq_fd_respond_options *opt)
 {
     opt->duration = 0.02;
     opt->time_step = 0;
@@ -81,7 +81,7 @@ void sq_fd_problem_pressure(const sq_fd_model *m, const sq_fd_problem *p, double
     }
 }
 
-sq_status sq_fd_choose_step(sq_ctx *ctx, const sq_fd_transient *opt, double dt_max, double *dt,
+sq_status sq_fd_choose_step(sq_ctx *ctx, const sq_fd_respond_options *opt, double dt_max, double *dt,
                             size_t *steps)
 {
     double T = opt->duration;
@@ -105,15 +105,13 @@ sq_status sq_fd_choose_step(sq_ctx *ctx, const sq_fd_transient *opt, double dt_m
     return SQ_OK;
 }
 
-void sq_fd_response_free(sq_fd_response *r)
+sq_status sq_fd_plan(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_respond_options *opt,
+                     double *omega_max, double *dt, size_t *steps)
 {
-    if (!r)
-        return;
-    free(r->time);
-    free(r->probe);
-    free(r->snap_time);
-    free(r->snap);
-    memset(r, 0, sizeof *r);
+    sq_status st = SQ_OK;
+    if (!(*omega_max > 0) && (st = sq_fd_omega_max(ctx, m, omega_max)) != SQ_OK)
+        return st;
+    return sq_fd_choose_step(ctx, opt, 2 / *omega_max, dt, steps);
 }
 
 /* What is recorded along the way: probe samples every `stride` steps, snapshots every
@@ -121,7 +119,7 @@ void sq_fd_response_free(sq_fd_response *r)
 typedef struct {
     const sq_fd_model *m;
     const sq_fd_problem *p;
-    sq_fd_response *out;
+    sq_fd_respond_result *out;
     size_t stride, snap_every;
 } recorder;
 
@@ -149,7 +147,7 @@ static void record_ring(const recorder *rc, size_t step, size_t iu, long j0, lon
                         const double *w)
 {
     const sq_fd_model *m = rc->m;
-    sq_fd_response *o = rc->out;
+    sq_fd_respond_result *o = rc->out;
     size_t nt = m->nt, lo = iu * nt + (size_t)j0, hi = iu * nt + (size_t)j1;
     if (is_sample(rc, step))
         for (size_t k = 0; k < o->nprobes; k++) {
@@ -334,20 +332,18 @@ static void advise_huge(void *p, size_t bytes)
 }
 
 sq_status sq_fd_respond_levels(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_problem *p,
-                               double omega_max, size_t levels, sq_fd_response *out)
+                               double omega_max, size_t levels, sq_fd_respond_result *out)
 {
     memset(out, 0, sizeof *out);
-    sq_status st = SQ_OK;
-    if (!(omega_max > 0) && (st = sq_fd_omega_max(ctx, m, &omega_max)) != SQ_OK)
-        return st;
     double dt;
     size_t steps;
-    out->dt_max = 2 / omega_max;
-    if ((st = sq_fd_choose_step(ctx, &p->transient, out->dt_max, &dt, &steps)) != SQ_OK)
+    sq_status st = sq_fd_plan(ctx, m, &p->transient, &omega_max, &dt, &steps);
+    if (st != SQ_OK)
         return st;
+    out->dt_max = 2 / omega_max;
     out->dt = dt;
     out->steps = steps;
-    size_t maxs = p->transient.max_samples ? p->transient.max_samples : 200000;
+    size_t maxs = p->transient.max_samples ? p->transient.max_samples : steps + 1; /* 0: all */
     recorder rc = {m, p, out, steps / maxs + 1, 1};
     /* every sample step 0, stride, .. <= steps and every snapshot is recorded */
     out->nsamples = steps / rc.stride + 1;
@@ -377,12 +373,6 @@ sq_status sq_fd_respond_levels(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_pr
     }
     free(buf);
     if (st != SQ_OK)
-        sq_fd_response_free(out);
+        sq_fd_respond_result_free(out);
     return st;
-}
-
-sq_status sq_fd_respond(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_problem *p,
-                        double omega_max, sq_fd_response *out)
-{
-    return sq_fd_respond_levels(ctx, m, p, omega_max, 0, out);
 }

@@ -2,8 +2,9 @@
  * Kirchhoff-plate scaling between frequency and the frequency parameter lambda^2
  * (Leissa, Vibration of Plates, NASA SP-160, 1969, ch. 2). */
 #include <math.h>
+#include <string.h>
 
-#include "squeal/sq_plate.h"
+#include "squeal/sq_model.h"
 
 const char *const sq_edge_names[] = {"clamped", "simply_supported", "free", NULL};
 
@@ -11,19 +12,27 @@ void sq_material_load(sq_config *cfg, const char *section, sq_material *m)
 {
     sq_config_real(cfg, section, "youngs_modulus", &m->youngs_modulus, SQ_POSITIVE("Pa"));
     sq_config_real(cfg, section, "poisson_ratio", &m->poisson_ratio,
-                   (sq_real_spec){1, 0.3, 0, 0.5, 0, 1, ""});
+                   (sq_real_spec){1, 0, 0, 0.5, 0, 1, ""});
     sq_config_real(cfg, section, "density", &m->density, SQ_POSITIVE("kg/m^3"));
+}
+
+void sq_disc_defaults(sq_disc *d)
+{
+    memset(d, 0, sizeof *d);
+    d->inner_edge = SQ_EDGE_CLAMPED;
+    d->outer_edge = SQ_EDGE_FREE;
 }
 
 void sq_disc_load(sq_config *cfg, sq_disc *d)
 {
+    sq_disc_defaults(d);
     int have_b = sq_config_real(cfg, "disc", "inner_radius", &d->inner_radius,
                                 (sq_real_spec){1, 0, 0, INFINITY, 0, 0, "m"});
     int have_a = sq_config_real(cfg, "disc", "outer_radius", &d->outer_radius, SQ_POSITIVE("m"));
     sq_config_real(cfg, "disc", "thickness", &d->thickness, SQ_POSITIVE("m"));
-    int inner = SQ_EDGE_CLAMPED, outer = SQ_EDGE_FREE;
-    sq_config_choice(cfg, "disc", "inner_edge", &inner, 0, SQ_EDGE_CLAMPED, sq_edge_names);
-    sq_config_choice(cfg, "disc", "outer_edge", &outer, 0, SQ_EDGE_FREE, sq_edge_names);
+    int inner = (int)d->inner_edge, outer = (int)d->outer_edge;
+    sq_config_choice(cfg, "disc", "inner_edge", &inner, 0, inner, sq_edge_names);
+    sq_config_choice(cfg, "disc", "outer_edge", &outer, 0, outer, sq_edge_names);
     d->inner_edge = (sq_edge)inner;
     d->outer_edge = (sq_edge)outer;
     if (have_b == 1 && have_a == 1 && d->inner_radius >= d->outer_radius)

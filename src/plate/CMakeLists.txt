@@ -1,1 +1,1 @@
-sq_module(plate DEPENDS core model LIBS PkgConfig::GSL)
+sq_module(plate DEPENDS core model plot LIBS PkgConfig::GSL)

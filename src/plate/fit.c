@@ -9,7 +9,7 @@
 #include "squeal/sq_core.h"
 #include "squeal/sq_plate.h"
 
-void sq_fit_result_free(sq_fit_result *r)
+void sq_plate_fit_result_free(sq_plate_fit_result *r)
 {
     if (!r)
         return;
@@ -19,13 +19,13 @@ void sq_fit_result_free(sq_fit_result *r)
 
 static int by_measured_frequency(const void *a, const void *b, void *m)
 {
-    const sq_measured_mode *meas = m;
+    const sq_plate_measured *meas = m;
     double fa = meas[*(const size_t *)a].frequency_hz, fb = meas[*(const size_t *)b].frequency_hz;
     return (fa > fb) - (fa < fb);
 }
 
 /* Indices of measured modes sorted by frequency (insertion sort: lists are short). */
-static void sort_indices(const sq_measured_mode *m, size_t n, size_t *idx)
+static void sort_indices(const sq_plate_measured *m, size_t n, size_t *idx)
 {
     for (size_t i = 0; i < n; i++)
         idx[i] = i;
@@ -119,10 +119,10 @@ static sq_status best_assignment(sq_ctx *ctx, const double *d, size_t n, size_t 
 }
 
 /* The model mode labelled (n, s), or an error naming the measured file's line. */
-static sq_status labelled_mode(sq_ctx *ctx, const sq_disc *disc, const sq_measured_mode *m,
+static sq_status labelled_mode(sq_ctx *ctx, const sq_disc *disc, const sq_plate_measured *m,
                                const char *source, sq_plate_mode *out)
 {
-    sq_plate_modes modes;
+    sq_plate_result modes;
     size_t want = (size_t)m->nodal_circles + 3;
     sq_status s = sq_plate_modes_of_order(ctx, disc, m->nodal_diameters, want, &modes);
     if (s != SQ_OK)
@@ -133,7 +133,7 @@ static sq_status labelled_mode(sq_ctx *ctx, const sq_disc *disc, const sq_measur
             *out = modes.modes[i];
             found = 1;
         }
-    sq_plate_modes_free(&modes);
+    sq_plate_result_free(&modes);
     if (!found)
         return sq_error(ctx, SQ_ERR_INPUT,
                         "%s:%d: the model has no mode with nodal_diameters = %d and nodal_circles = %d "
@@ -142,10 +142,10 @@ static sq_status labelled_mode(sq_ctx *ctx, const sq_disc *disc, const sq_measur
     return SQ_OK;
 }
 
-static void apply_scale(sq_fit_result *r, const sq_disc *disc, double log_scale)
+static void apply_scale(sq_plate_fit_result *r, const sq_disc *disc, double log_scale)
 {
     r->fitted = *disc;
-    if (r->parameter == SQ_FIT_THICKNESS) {
+    if (r->parameter == SQ_PLATE_FIT_THICKNESS) {
         r->initial_value = disc->thickness;
         r->fitted.thickness = disc->thickness * exp(log_scale);
         r->fitted_value = r->fitted.thickness;
@@ -158,7 +158,7 @@ static void apply_scale(sq_fit_result *r, const sq_disc *disc, double log_scale)
 
 /* The candidate list of the unlabelled pairing: a double mode (n > 0) appears twice, since
  * a real rotor's doublet often splits into two measured peaks (sine and cosine). */
-static sq_plate_mode *double_modes_twice(sq_ctx *ctx, const sq_plate_modes *modes, size_t *count)
+static sq_plate_mode *double_modes_twice(sq_ctx *ctx, const sq_plate_result *modes, size_t *count)
 {
     size_t n = 0;
     for (size_t i = 0; i < modes->count; i++)
@@ -174,12 +174,12 @@ static sq_plate_mode *double_modes_twice(sq_ctx *ctx, const sq_plate_modes *mode
     return list;
 }
 
-sq_status sq_plate_fit(sq_ctx *ctx, const sq_disc *disc, sq_fit_parameter parameter,
-                       const sq_measured_mode *meas, size_t n, const char *source,
-                       sq_fit_result *out)
+sq_status sq_plate_fit_run(sq_ctx *ctx, const sq_disc *disc, const sq_plate_fit_options *opt,
+                           const sq_plate_measured *meas, size_t n, const char *source,
+                           sq_plate_fit_result *out)
 {
     memset(out, 0, sizeof *out);
-    out->parameter = parameter;
+    out->parameter = opt->parameter;
     if (n == 0)
         return sq_error(ctx, SQ_ERR_INPUT, "%s: no measured frequencies", source);
     int labelled = meas[0].nodal_diameters >= 0;
@@ -202,11 +202,11 @@ sq_status sq_plate_fit(sq_ctx *ctx, const sq_disc *disc, sq_fit_parameter parame
         sq_plate_options opt;
         sq_plate_defaults(&opt);
         opt.count = n + 10;
-        sq_plate_modes modes;
-        s = sq_plate_modes_exact(ctx, disc, &opt, &modes);
+        sq_plate_result modes;
+        s = sq_plate_run(ctx, disc, &opt, &modes);
         if (s == SQ_OK) {
             model = double_modes_twice(ctx, &modes, &nm);
-            sq_plate_modes_free(&modes);
+            sq_plate_result_free(&modes);
             if (!model)
                 s = SQ_ERR_NOMEM;
             else if (nm < n)
@@ -237,7 +237,7 @@ sq_status sq_plate_fit(sq_ctx *ctx, const sq_disc *disc, sq_fit_parameter parame
         out->npairs = n;
         double ss = 0, obj = 0;
         for (size_t i = 0; i < n; i++) {
-            sq_fit_pair *p = &out->pairs[i];
+            sq_plate_fit_pair *p = &out->pairs[i];
             p->measured = order[i];
             p->model = model[choice[i]];
             p->model.frequency_hz = sq_disc_frequency_hz(&out->fitted, p->model.lambda2);
@@ -255,7 +255,7 @@ sq_status sq_plate_fit(sq_ctx *ctx, const sq_disc *disc, sq_fit_parameter parame
     free(model);
     free(d);
     if (s != SQ_OK)
-        sq_fit_result_free(out);
+        sq_plate_fit_result_free(out);
     return s;
 }
 
@@ -268,7 +268,7 @@ static int label_value(double v, int *out)
     return 1;
 }
 
-sq_status sq_measured_load(sq_ctx *ctx, const char *path, sq_measured_mode **out, size_t *count)
+sq_status sq_plate_measured_load(sq_ctx *ctx, const char *path, sq_plate_measured **out, size_t *count)
 {
     *out = NULL;
     *count = 0;
@@ -294,7 +294,7 @@ sq_status sq_measured_load(sq_ctx *ctx, const char *path, sq_measured_mode **out
         sq_error_append(ctx, "%s: no measured frequencies", path);
         problems++;
     }
-    sq_measured_mode *m = problems ? NULL : sq_calloc(ctx, csv.nrows, sizeof *m);
+    sq_plate_measured *m = problems ? NULL : sq_calloc(ctx, csv.nrows, sizeof *m);
     if (!problems && !m) {
         sq_csv_free(&csv);
         return SQ_ERR_NOMEM;

@@ -11,14 +11,7 @@
 
 #include "plate_impl.h"
 
-void sq_plate_defaults(sq_plate_options *opt)
-{
-    opt->count = 10;
-    opt->fmax_hz = 0;
-    opt->max_diameters = 40;
-}
-
-void sq_plate_modes_free(sq_plate_modes *m)
+void sq_plate_result_free(sq_plate_result *m)
 {
     if (!m)
         return;
@@ -161,12 +154,12 @@ double sq_plate_mode_shape(const sq_plate_mode *mode, const sq_disc *d, double r
 
 /* Normalise W to unit maximum (positive extreme) and count its nodal circles: sign
  * changes strictly inside (b, a), ignoring the edge values of a clamped/supported edge. */
-static void normalise_and_count(sq_plate_mode *mode, const sq_disc *d)
+static sq_status normalise_and_count(sq_ctx *ctx, sq_plate_mode *mode, const sq_disc *d)
 {
     double b = d->inner_radius, a = d->outer_radius, big = 0;
-    double *vals = malloc(SQ_SHAPE_SAMPLES * sizeof *vals);
+    double *vals = sq_malloc(ctx, SQ_SHAPE_SAMPLES, sizeof *vals);
     if (!vals)
-        return;
+        return SQ_ERR_NOMEM;
     for (int i = 0; i < SQ_SHAPE_SAMPLES; i++) {
         double r = b + (a - b) * i / (SQ_SHAPE_SAMPLES - 1);
         vals[i] = shape_value(mode, d, r);
@@ -188,9 +181,20 @@ static void normalise_and_count(sq_plate_mode *mode, const sq_disc *d)
     }
     mode->nodal_circles = changes;
     free(vals);
+    return SQ_OK;
+}
+
+/* Shapes of the first `count` modes of a list, normalised and labelled. */
+static sq_status normalise_all(sq_ctx *ctx, sq_plate_mode *modes, size_t count, const sq_disc *d)
+{
+    sq_status s = SQ_OK;
+    for (size_t i = 0; i < count && s == SQ_OK; i++)
+        s = normalise_and_count(ctx, &modes[i], d);
+    return s;
 }
 
 typedef struct {
+    sq_ctx *ctx;    /* allocates the list */
     sq_plate_mode *modes;
     size_t count, cap;
 } mode_list;
@@ -199,7 +203,7 @@ static int push_mode(mode_list *l, const sq_plate_mode *m)
 {
     if (l->count == l->cap) {
         size_t cap = l->cap ? 2 * l->cap : 32;
-        sq_plate_mode *p = realloc(l->modes, cap * sizeof *p);
+        sq_plate_mode *p = sq_realloc(l->ctx, l->modes, cap, sizeof *p);
         if (!p)
             return 0;
         l->modes = p;
@@ -306,7 +310,7 @@ static int by_frequency(const void *a, const void *b)
 }
 
 /* Rigid-body motions of a plate free on every edge: translation (n = 0) and tilt (n = 1). */
-static sq_status rigid_modes(sq_ctx *ctx, const sq_disc *d, sq_plate_modes *out)
+static sq_status rigid_modes(sq_ctx *ctx, const sq_disc *d, sq_plate_result *out)
 {
     int free_plate = d->outer_edge == SQ_EDGE_FREE &&
                      (d->inner_radius == 0 || d->inner_edge == SQ_EDGE_FREE);
@@ -337,67 +341,74 @@ static sq_status collect(sq_ctx *ctx, const sq_disc *d, int max_n, double lam_ma
     return SQ_OK;
 }
 
-sq_status sq_plate_modes_exact(sq_ctx *ctx, const sq_disc *d, const sq_plate_options *opt,
-                               sq_plate_modes *out)
+/* A result for the disc, zeroed, with GSL's abort-on-error handler off. */
+static void result_init(sq_plate_result *out, const sq_disc *d)
 {
     memset(out, 0, sizeof *out);
+    out->disc = *d;
+    out->has_shapes = 1;
     gsl_set_error_handler_off(); /* the library reports errors; GSL must not abort */
+}
+
+sq_status sq_plate_run(sq_ctx *ctx, const sq_disc *d, const sq_plate_options *opt,
+                       sq_plate_result *out)
+{
+    result_init(out, d);
     if (opt->count == 0 && !(opt->fmax_hz > 0))
         return sq_error(ctx, SQ_ERR_INPUT, "give a mode count or a maximum frequency");
     double lam_max = opt->fmax_hz > 0 ? sqrt(sq_disc_lambda2(d, opt->fmax_hz)) : 6.0;
-    mode_list l = {0};
+    mode_list l = {ctx, NULL, 0, 0};
+    sq_status s = SQ_OK;
     for (;;) {
         l.count = 0;
-        sq_status s = collect(ctx, d, opt->max_diameters, lam_max, &l);
-        if (s != SQ_OK) {
-            free(l.modes);
-            return s;
-        }
+        if ((s = collect(ctx, d, opt->max_diameters, lam_max, &l)) != SQ_OK)
+            break;
         if (opt->fmax_hz > 0 || l.count >= opt->count)
             break;
         if (lam_max > 400) {
-            free(l.modes);
-            return sq_error(ctx, SQ_ERR_NOCONV, "found only %zu of %zu modes below lambda = %g",
-                            l.count, opt->count, lam_max);
+            s = sq_error(ctx, SQ_ERR_NOCONV, "found only %zu of %zu modes below lambda = %g",
+                         l.count, opt->count, lam_max);
+            break;
         }
         lam_max *= 1.5;
     }
-    qsort(l.modes, l.count, sizeof *l.modes, by_frequency);
-    if (opt->count > 0 && l.count > opt->count)
-        l.count = opt->count;
-    for (size_t i = 0; i < l.count; i++)
-        normalise_and_count(&l.modes[i], d);
+    if (s == SQ_OK) {
+        qsort(l.modes, l.count, sizeof *l.modes, by_frequency);
+        if (opt->count > 0 && l.count > opt->count)
+            l.count = opt->count;
+        s = normalise_all(ctx, l.modes, l.count, d);
+    }
     out->modes = l.modes;
     out->count = l.count;
-    sq_status s = rigid_modes(ctx, d, out);
+    if (s == SQ_OK)
+        s = rigid_modes(ctx, d, out);
     if (s != SQ_OK)
-        sq_plate_modes_free(out);
+        sq_plate_result_free(out);
     return s;
 }
 
 sq_status sq_plate_modes_of_order(sq_ctx *ctx, const sq_disc *d, int n, size_t count,
-                                  sq_plate_modes *out)
+                                  sq_plate_result *out)
 {
-    memset(out, 0, sizeof *out);
-    gsl_set_error_handler_off();
-    mode_list l = {0};
+    result_init(out, d);
+    mode_list l = {ctx, NULL, 0, 0};
     det_problem p = {d, n, d->inner_radius > 0 ? 4 : 2, 0};
     double lo = 0.05, hi = 8.0 + n;
-    while (l.count < count) {
-        sq_status s = roots_for_n(ctx, &p, lo, hi, &l);
-        if (s != SQ_OK || hi > 400) {
-            free(l.modes);
-            return s != SQ_OK ? s : sq_error(ctx, SQ_ERR_NOCONV, "found only %zu modes with n = %d",
-                                               l.count, n);
-        }
+    sq_status s = SQ_OK;
+    while (l.count < count && s == SQ_OK) {
+        s = roots_for_n(ctx, &p, lo, hi, &l);
+        if (s == SQ_OK && hi > 400)
+            s = sq_error(ctx, SQ_ERR_NOCONV, "found only %zu modes with n = %d", l.count, n);
         lo = hi;
         hi *= 1.5;
     }
-    for (size_t i = 0; i < count; i++)
-        normalise_and_count(&l.modes[i], d);
     out->modes = l.modes;
     out->count = count;
-    return SQ_OK;
+    if (s == SQ_OK)
+        s = normalise_all(ctx, l.modes, count, d);
+    if (s != SQ_OK)
+        sq_plate_result_free(out);
+    return s;
 }
 
 void sq_plate_mode_residuals(const sq_plate_mode *mode, const sq_disc *d, double res[4])

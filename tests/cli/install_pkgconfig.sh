@@ -20,11 +20,11 @@ int main(void)
     sq_plate_options opt;
     sq_plate_defaults(&opt);
     opt.count = 1;
-    sq_plate_modes m;
-    if (sq_plate_modes_exact(ctx, &d, &opt, &m) != SQ_OK)
+    sq_plate_result m;
+    if (sq_plate_run(ctx, &d, &opt, &m) != SQ_OK)
         return 1;
     printf("%.1f\n", m.modes[0].frequency_hz);
-    sq_plate_modes_free(&m);
+    sq_plate_result_free(&m);
     sq_ctx_free(ctx);
     return 0;
 }

@@ -1,0 +1,95 @@
+/* respond.c: the respond analysis of the FD plate: the transient (transient.c), then each
+ * probe's spectrum and peaks (spectrum.c) and, under constant loads, the static solution. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "fd_impl.h"
+
+void sq_fd_respond_result_free(sq_fd_respond_result *r)
+{
+    if (!r)
+        return;
+    free(r->time);
+    free(r->probe);
+    free(r->snap_time);
+    free(r->snap);
+    free(r->freq);
+    free(r->amplitude);
+    free(r->npeaks);
+    free(r->peak_hz);
+    free(r->peak_m);
+    free(r->static_w);
+    memset(r, 0, sizeof *r);
+}
+
+/* D A w = p under the loads at t = 0 (all constant), into a new array over the unknowns. */
+static sq_status static_solution(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_problem *p,
+                                 double **out)
+{
+    double *press = sq_calloc(ctx, m->n, sizeof *press), *w = sq_calloc(ctx, m->n, sizeof *w);
+    sq_status s = press && w ? SQ_OK : SQ_ERR_NOMEM;
+    if (s == SQ_OK) {
+        sq_fd_problem_pressure(m, p, 0, press);
+        s = sq_fd_static(ctx, m, press, w);
+    }
+    free(press);
+    if (s != SQ_OK) {
+        free(w);
+        w = NULL;
+    }
+    *out = w;
+    return s;
+}
+
+/* Amplitude spectrum and peaks of every probe history (none below 4 samples: then every
+ * probe has 0 peaks). */
+static sq_status spectra(sq_ctx *ctx, sq_fd_respond_result *r)
+{
+    size_t np = r->nprobes, n = r->nsamples, nf = n >= 4 ? n / 2 + 1 : 0, slots = np ? np : 1;
+    r->npeaks = sq_calloc(ctx, slots, sizeof *r->npeaks);
+    r->peak_hz = sq_calloc(ctx, slots * SQ_FD_MAX_PEAKS, sizeof *r->peak_hz);
+    r->peak_m = sq_calloc(ctx, slots * SQ_FD_MAX_PEAKS, sizeof *r->peak_m);
+    if (!r->npeaks || !r->peak_hz || !r->peak_m)
+        return SQ_ERR_NOMEM;
+    if (!nf)
+        return SQ_OK;
+    r->freq = sq_calloc(ctx, nf, sizeof *r->freq);
+    r->amplitude = sq_calloc(ctx, nf * slots, sizeof *r->amplitude);
+    if (!r->freq || !r->amplitude)
+        return SQ_ERR_NOMEM;
+    r->nfreq = nf;
+    double ds = r->time[1] - r->time[0];
+    for (size_t k = 0; k < np; k++) {
+        sq_status s = sq_fd_spectrum(ctx, r->probe + k * n, n, ds, r->freq, r->amplitude + k * nf);
+        if (s != SQ_OK)
+            return s;
+        r->npeaks[k] = sq_fd_peaks(r->freq, r->amplitude + k * nf, nf, 0.05, SQ_FD_MAX_PEAKS,
+                                   r->peak_hz + k * SQ_FD_MAX_PEAKS,
+                                   r->peak_m + k * SQ_FD_MAX_PEAKS);
+    }
+    return SQ_OK;
+}
+
+sq_status sq_fd_respond_run(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_problem *p,
+                            double omega_max, sq_fd_respond_result *out)
+{
+    memset(out, 0, sizeof *out);
+    double dt;
+    size_t steps;
+    /* refuse an unstable explicit step before the static solve */
+    sq_status st = sq_fd_plan(ctx, m, &p->transient, &omega_max, &dt, &steps);
+    if (st != SQ_OK)
+        return st;
+    double *static_w = NULL;
+    if (sq_fd_problem_is_static(p) && (st = static_solution(ctx, m, p, &static_w)) != SQ_OK)
+        return st;
+    st = sq_fd_respond_levels(ctx, m, p, omega_max, 0, out);
+    out->static_w = static_w;
+    out->model = m;
+    out->problem = p;
+    if (st == SQ_OK)
+        st = spectra(ctx, out);
+    if (st != SQ_OK)
+        sq_fd_respond_result_free(out);
+    return st;
+}
