@@ -17,6 +17,18 @@ static void where(const sq_fd_model *m, size_t i, size_t j, char *buf, size_t si
              sq_fd_node_number(m, i, j), i, j, m->r[i], (double)j * m->dtheta * DEG);
 }
 
+/* {"name", "node", "radius_m", "angle_deg"} of a load or probe's node, added to list. */
+static cJSON *node_json(cJSON *list, const sq_fd_model *m, const char *name, size_t i, size_t j)
+{
+    cJSON *o = cJSON_CreateObject();
+    cJSON_AddStringToObject(o, "name", name);
+    cJSON_AddNumberToObject(o, "node", (double)sq_fd_node_number(m, i, j));
+    sq_cli_json_number(o, "radius_m", m->r[i]);
+    sq_cli_json_number(o, "angle_deg", (double)j * m->dtheta * DEG);
+    cJSON_AddItemToArray(list, o);
+    return o;
+}
+
 static void report(sq_cli *cli, const sq_fd_respond_result *r)
 {
     const sq_fd_model *m = r->model;
@@ -62,23 +74,12 @@ static void report(sq_cli *cli, const sq_fd_respond_result *r)
     cJSON_AddNumberToObject(doc, "steps", (double)r->steps);
     sq_cli_json_number(doc, "max_abs_deflection_m", r->max_abs);
     cJSON *loads = cJSON_AddArrayToObject(doc, "loads");
-    for (size_t k = 0; k < pb->nloads; k++) {
-        const sq_fd_load *l = &pb->loads[k];
-        cJSON *o = cJSON_CreateObject();
-        cJSON_AddStringToObject(o, "name", l->name);
-        cJSON_AddNumberToObject(o, "node", (double)sq_fd_node_number(m, l->i, l->j));
-        sq_cli_json_number(o, "radius_m", m->r[l->i]);
-        sq_cli_json_number(o, "angle_deg", (double)l->j * m->dtheta * DEG);
-        cJSON_AddItemToArray(loads, o);
-    }
+    for (size_t k = 0; k < pb->nloads; k++)
+        node_json(loads, m, pb->loads[k].name, pb->loads[k].i, pb->loads[k].j);
     cJSON *probes = cJSON_AddArrayToObject(doc, "probes");
     for (size_t k = 0; k < r->nprobes; k++) {
         const sq_fd_probe *p = &pb->probes[k];
-        cJSON *o = cJSON_CreateObject();
-        cJSON_AddStringToObject(o, "name", p->name);
-        cJSON_AddNumberToObject(o, "node", (double)sq_fd_node_number(m, p->i, p->j));
-        sq_cli_json_number(o, "radius_m", m->r[p->i]);
-        sq_cli_json_number(o, "angle_deg", (double)p->j * m->dtheta * DEG);
+        cJSON *o = node_json(probes, m, p->name, p->i, p->j);
         sq_cli_json_number(o, "final_m",
                            r->nsamples ? r->probe[k * r->nsamples + r->nsamples - 1] : 0);
         if (r->static_w)
@@ -90,7 +91,6 @@ static void report(sq_cli *cli, const sq_fd_respond_result *r)
             sq_cli_json_number(e, "amplitude_m", r->peak_m[k * SQ_FD_MAX_PEAKS + q]);
             cJSON_AddItemToArray(pk, e);
         }
-        cJSON_AddItemToArray(probes, o);
     }
     sq_cli_print_json(cli, doc);
 }
