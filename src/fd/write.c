@@ -101,7 +101,7 @@ static sq_status plot_probes(sq_ctx *ctx, const char *dir, const char *name,
 }
 
 /* Time histories and spectra, one panel per probe; deflection snapshots on the disc, up to
- * nine panels.  (--svg: the plot module adds .svg copies.) */
+ * nine panels (the plot module adds SVG copies where the context asks for them). */
 static sq_status write_plots(sq_ctx *ctx, const char *dir, const sq_fd_respond_result *r)
 {
     const sq_fd_model *m = r->model;
