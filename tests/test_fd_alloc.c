@@ -87,11 +87,12 @@ int main(void)
         SQ_CHECK(sq_config_problem_count(cfg) == 0, "the config reads cleanly");
         sq_config_free(cfg);
     }
-    char path[128];
-    snprintf(path, sizeof path, "%s/field.vtu", dir);
-    unlink(path);
-    snprintf(path, sizeof path, "%s/modes.csv", dir);
-    unlink(path);
+    static const char *const written[] = {"field.vtu", "modes.csv"};
+    for (int k = 0; k < 2; k++) {
+        char path[128];
+        snprintf(path, sizeof path, "%s/%s", dir, written[k]);
+        SQ_CHECK(unlink(path) == 0, "written by the successful pass");
+    }
     rmdir(dir);
     sq_ctx_free(ctx);
     SQ_TEST_DONE();
