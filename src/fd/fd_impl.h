@@ -50,18 +50,16 @@ size_t sq_fd_cd_levels(const sq_fd_model *m);
 void sq_fd_cd_block(const sq_fd_model *m, double *w, double *wold, const sq_fd_cd *cd,
                     size_t levels, const sq_fd_hook *hook, double *big);
 
-/* The highest natural angular frequency (*omega_max; computed when it is not > 0) and the
- * time step and step count of the transient (sq_fd_choose_step). */
-sq_status sq_fd_plan(sq_ctx *ctx, const sq_fd_model *model, const sq_fd_respond_options *opt,
-                     double *omega_max, double *dt, size_t *steps);
-
-/* The transient of sq_fd_respond_run (time histories and snapshots only: no spectra, no
- * static solution, model and problem not set) with at most `levels` steps per sweep of the
- * explicit scheme: 0 chooses (sq_fd_cd_levels), 1 steps one at a time (sq_fd_cd_step); the
- * tests compare them. */
+/* sq_fd_respond_run with at most `levels` steps per sweep of the explicit scheme: 0 chooses
+ * (sq_fd_cd_levels), 1 steps one at a time (sq_fd_cd_step); the tests compare them. */
 sq_status sq_fd_respond_levels(sq_ctx *ctx, const sq_fd_model *model,
                                const sq_fd_problem *problem, double omega_max, size_t levels,
                                sq_fd_respond_result *out);
+/* The time integration of sq_fd_respond_levels (transient.c) at out->dt for out->steps steps:
+ * the probe histories, the snapshots and max_abs.  What it allocated stays in out (also on
+ * failure: the caller frees the result). */
+sq_status sq_fd_transient(sq_ctx *ctx, const sq_fd_model *model, const sq_fd_problem *problem,
+                          size_t levels, sq_fd_respond_result *out);
 
 /* Sparse LU of alpha I + beta A (UMFPACK), for the static and the Newmark solves. */
 typedef struct sq_fd_lu sq_fd_lu;

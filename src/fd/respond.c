@@ -1,5 +1,5 @@
-/* respond.c: the respond analysis of the FD plate: the transient (transient.c), then each
- * probe's spectrum and peaks (spectrum.c) and, under constant loads, the static solution. */
+/* respond.c: the respond analysis of the FD plate: the time step, the static solution under
+ * constant loads, the transient (transient.c), then each probe's spectrum and peaks. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -70,26 +70,33 @@ static sq_status spectra(sq_ctx *ctx, sq_fd_respond_result *r)
     return SQ_OK;
 }
 
-sq_status sq_fd_respond_run(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_problem *p,
-                            double omega_max, sq_fd_respond_result *out)
+sq_status sq_fd_respond_levels(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_problem *p,
+                               double omega_max, size_t levels, sq_fd_respond_result *out)
 {
     memset(out, 0, sizeof *out);
-    double dt;
-    size_t steps;
-    /* refuse an unstable explicit step before the static solve */
-    sq_status st = sq_fd_plan(ctx, m, &p->transient, &omega_max, &dt, &steps);
-    if (st != SQ_OK)
-        return st;
-    double *static_w = NULL;
-    if (sq_fd_problem_is_static(p) && (st = static_solution(ctx, m, p, &static_w)) != SQ_OK)
-        return st;
-    st = sq_fd_respond_levels(ctx, m, p, omega_max, 0, out);
-    out->static_w = static_w;
     out->model = m;
     out->problem = p;
+    sq_status st = SQ_OK;
+    if (!(omega_max > 0))
+        st = sq_fd_omega_max(ctx, m, &omega_max);
+    if (st == SQ_OK) {
+        out->dt_max = 2 / omega_max;
+        st = sq_fd_choose_step(ctx, &p->transient, out->dt_max, &out->dt, &out->steps);
+    }
+    /* an unstable explicit step is refused before the static solve */
+    if (st == SQ_OK && sq_fd_problem_is_static(p))
+        st = static_solution(ctx, m, p, &out->static_w);
+    if (st == SQ_OK)
+        st = sq_fd_transient(ctx, m, p, levels, out);
     if (st == SQ_OK)
         st = spectra(ctx, out);
     if (st != SQ_OK)
         sq_fd_respond_result_free(out);
     return st;
+}
+
+sq_status sq_fd_respond_run(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_problem *p,
+                            double omega_max, sq_fd_respond_result *out)
+{
+    return sq_fd_respond_levels(ctx, m, p, omega_max, 0, out);
 }

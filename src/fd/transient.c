@@ -105,15 +105,6 @@ sq_status sq_fd_choose_step(sq_ctx *ctx, const sq_fd_respond_options *opt, doubl
     return SQ_OK;
 }
 
-sq_status sq_fd_plan(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_respond_options *opt,
-                     double *omega_max, double *dt, size_t *steps)
-{
-    sq_status st = SQ_OK;
-    if (!(*omega_max > 0) && (st = sq_fd_omega_max(ctx, m, omega_max)) != SQ_OK)
-        return st;
-    return sq_fd_choose_step(ctx, opt, 2 / *omega_max, dt, steps);
-}
-
 /* What is recorded along the way: probe samples every `stride` steps, snapshots every
  * `snap_every`, each at index step / stride (step / snap_every) while there is room. */
 typedef struct {
@@ -331,18 +322,12 @@ static void advise_huge(void *p, size_t bytes)
 #endif
 }
 
-sq_status sq_fd_respond_levels(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_problem *p,
-                               double omega_max, size_t levels, sq_fd_respond_result *out)
+sq_status sq_fd_transient(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_problem *p,
+                          size_t levels, sq_fd_respond_result *out)
 {
-    memset(out, 0, sizeof *out);
-    double dt;
-    size_t steps;
-    sq_status st = sq_fd_plan(ctx, m, &p->transient, &omega_max, &dt, &steps);
-    if (st != SQ_OK)
-        return st;
-    out->dt_max = 2 / omega_max;
-    out->dt = dt;
-    out->steps = steps;
+    double dt = out->dt;
+    size_t steps = out->steps;
+    sq_status st = SQ_OK;
     size_t maxs = p->transient.max_samples ? p->transient.max_samples : steps + 1; /* 0: all */
     recorder rc = {m, p, out, steps / maxs + 1, 1};
     /* every sample step 0, stride, .. <= steps and every snapshot is recorded */
@@ -372,7 +357,5 @@ sq_status sq_fd_respond_levels(sq_ctx *ctx, const sq_fd_model *m, const sq_fd_pr
                       : run_newmark(ctx, m, p, dt, steps, &rc, buf);
     }
     free(buf);
-    if (st != SQ_OK)
-        sq_fd_respond_result_free(out);
     return st;
 }

@@ -123,12 +123,10 @@ static sq_status plot_shapes(sq_ctx *ctx, const char *dir, const sq_plate_result
 sq_status sq_plate_write(sq_ctx *ctx, const char *dir, const sq_plate_result *modes)
 {
     sq_status s = sq_make_dirs(ctx, dir);
-    if (s == SQ_OK)
-        s = write_modes_csv(ctx, dir, modes);
-    if (s != SQ_OK || !modes->has_shapes)
-        return s;
-    s = write_radial_shapes(ctx, dir, modes);
-    return s == SQ_OK ? plot_shapes(ctx, dir, modes) : s;
+    s = s == SQ_OK ? write_modes_csv(ctx, dir, modes) : s;
+    if (s == SQ_OK && modes->has_shapes && (s = write_radial_shapes(ctx, dir, modes)) == SQ_OK)
+        s = plot_shapes(ctx, dir, modes);
+    return s;
 }
 
 sq_status sq_plate_fit_write(sq_ctx *ctx, const char *dir, const sq_plate_fit_result *r)
