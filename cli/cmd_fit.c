@@ -72,6 +72,8 @@ static int run(sq_cli *cli)
     sq_plate_fit_options opt;
     sq_disc_load(cli->cfg, &disc);
     sq_plate_fit_config(cli->cfg, &opt);
+    sq_plate_options modes; /* the [modes] of a file shared with "modes" is checked, not used */
+    sq_plate_config(cli->cfg, &modes);
     if ((code = sq_cli_finish_config(cli)))
         return code;
     if (param)

@@ -34,6 +34,8 @@ static int run_analytic(sq_cli *cli)
     sq_plate_options opt;
     sq_disc_load(cli->cfg, &disc);
     sq_plate_config(cli->cfg, &opt);
+    sq_plate_fit_options unused; /* the [fit] of a file shared with "fit" is checked, not used */
+    sq_plate_fit_config(cli->cfg, &unused);
     int code = sq_cli_finish_config(cli);
     if (code)
         return code;

@@ -13,6 +13,8 @@ int sq_modes_run_fd(sq_cli *cli)
     sq_disc_load(cli->cfg, &disc);
     sq_fd_grid_load(cli->cfg, &grid);
     sq_fd_modes_config(cli->cfg, &opt);
+    sq_plate_fit_options fit; /* the [fit] of a file shared with "fit" is checked, not used */
+    sq_plate_fit_config(cli->cfg, &fit);
     sq_fd_model *m = NULL;
     sq_status s = SQ_OK;
     if (sq_config_problem_count(cli->cfg) == 0 &&

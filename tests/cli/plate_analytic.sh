@@ -148,4 +148,22 @@ badfit label "frequency_hz,nodal_diameters,nodal_circles
 FIT_CONFIG=$(config freefree.ini "$(sed 's/inner_edge = clamped/inner_edge = free/' "$ROTOR")")
 badfit rigid "frequency_hz,nodal_diameters,nodal_circles
 963,1,0" "rigid.csv:2: the model has no mode with nodal_diameters = 1 and nodal_circles = 0"
+# [modes] and [fit] in the config (one file serves modes and fit): fmax_hz alone is every mode up
+# to it, --count overrides; [fit] parameter is the fitted one unless --parameter says otherwise
+OPTS=$(config options.ini "$(cat "$ROTOR")
+[modes]
+fmax_hz = 2000
+[fit]
+parameter = youngs_modulus")
+run modes "$OPTS" --json
+expect_rc 0 "modes with [modes] and [fit]"
+[ "$(json_get 'len(d["modes"])')" = "4" ] || fail "[modes] fmax_hz = 2000: four modes"
+run modes "$OPTS" --json --count 2
+[ "$(json_get 'len(d["modes"])')" = "2" ] || fail "--count overrides [modes]"
+run fit "$OPTS" --measured "$EX/thesis-measured.csv" --json
+expect_rc 0 "fit with [modes] and [fit]"
+[ "$(json_get 'd["parameter"]')" = "youngs_modulus" ] || fail "[fit] parameter"
+run fit "$OPTS" --measured "$EX/thesis-measured.csv" --json --parameter thickness
+[ "$(json_get 'd["parameter"]')" = "thickness" ] || fail "--parameter overrides [fit]"
+
 finish
