@@ -52,10 +52,10 @@ static int run(sq_cli *cli)
     int code = sq_cli_dyn_load(cli, &m);
     if (code)
         return code;
-    sq_dyn_stability_result *r = NULL;
-    sq_status s = sq_dyn_stability(cli->ctx, m, &r);
-    code = s == SQ_OK ? report(cli, m, r) : sq_cli_fail(cli, s);
-    sq_dyn_stability_free(r);
+    sq_dyn_stability_result r;
+    sq_status s = sq_dyn_stability_run(cli->ctx, m, NULL, &r);
+    code = s == SQ_OK ? report(cli, m, &r) : sq_cli_fail(cli, s);
+    sq_dyn_stability_result_free(&r);
     sq_dyn_model_free(m);
     return code;
 }

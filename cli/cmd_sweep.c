@@ -8,81 +8,8 @@
 #include "cli_mpi.h"
 #include "dyn_cli.h"
 #include "squeal/sq_core.h"
-#include "squeal/sq_plot.h"
 
-static sq_status write_csv(sq_cli *cli, const sq_dyn_sweep_spec *spec, const sq_dyn_sweep_result *r)
-{
-    const char *names[9];
-    size_t nc = 0;
-    names[nc++] = spec->axis[0].path;
-    if (r->naxis == 2)
-        names[nc++] = spec->axis[1].path;
-    names[nc++] = "max_real_1_s";
-    names[nc++] = "frequency_hz";
-    names[nc++] = "stable";
-    if (r->simulated) {
-        names[nc++] = "classification";
-        names[nc++] = "amplitude_m";
-        names[nc++] = "period_s";
-    }
-    double *data = calloc(r->npoint * nc + 1, sizeof *data);
-    char *path = sq_cli_out_path(cli, "sweep.csv");
-    sq_status s = SQ_ERR_NOMEM;
-    if (data && path) {
-        for (size_t p = 0; p < r->npoint; p++) {
-            double *row = data + p * nc;
-            size_t k = 0;
-            row[k++] = r->value0[p / r->n1];
-            if (r->naxis == 2)
-                row[k++] = r->value1[p % r->n1];
-            row[k++] = r->max_real[p];
-            row[k++] = r->frequency_hz[p];
-            row[k++] = r->stable[p];
-            if (r->simulated) {
-                row[k++] = r->classification[p];
-                row[k++] = r->amplitude[p];
-                row[k++] = r->period_s[p];
-            }
-        }
-        sq_table t = {r->npoint, nc, names, data};
-        s = sq_csv_write(cli->ctx, path, &t,
-                         "parameter sweep; stable: 1 yes, 0 no, -1 no equilibrium; "
-                         "classification: 0 steady_sliding, 1 limit_cycle, 2 divergent, "
-                         "3 unsettled, -1 failed");
-    }
-    free(data);
-    free(path);
-    return s;
-}
-
-static sq_status plot(sq_cli *cli, const sq_dyn_sweep_spec *spec, const sq_dyn_sweep_result *r)
-{
-    char name[64], title[256];
-    snprintf(name, sizeof name, "sweep.png"); /* --svg adds sweep.svg */
-    char *path = sq_cli_out_path(cli, name);
-    if (!path)
-        return SQ_ERR_IO;
-    sq_status s;
-    if (r->naxis == 2 && r->n0 > 1 && r->n1 > 1) {
-        snprintf(title, sizeof title, "Largest real part of the eigenvalues (1/s)");
-        sq_plot_axes ax = {title, spec->axis[0].path, spec->axis[1].path, 0, 0, 800, 650};
-        s = sq_plot_map(cli->ctx, path, &ax, r->value0, r->n0, r->value1, r->n1, r->max_real,
-                        "max real part (1/s)");
-    } else {
-        sq_plot_series ser[2] = {
-            {r->value0, r->max_real, r->n0, "max real part (1/s)", SQ_PLOT_LINE_POINTS, 1, 0},
-            {r->value0, r->amplitude, r->n0, "limit-cycle amplitude (m)", SQ_PLOT_LINE_POINTS,
-             3, 0}};
-        snprintf(title, sizeof title, "Stability over %s", spec->axis[0].path);
-        sq_plot_axes ax = {title, spec->axis[0].path, "max real part (1/s) / amplitude (m)", 0, 0,
-                           800, 600};
-        s = sq_plot_xy(cli->ctx, path, &ax, ser, r->simulated ? 2 : 1);
-    }
-    free(path);
-    return s;
-}
-
-static int report(sq_cli *cli, const sq_dyn_sweep_spec *spec, const sq_dyn_sweep_result *r)
+static int report(sq_cli *cli, const sq_dyn_sweep_options *spec, const sq_dyn_sweep_result *r)
 {
     size_t unstable = 0;
     for (size_t p = 0; p < r->npoint; p++)
@@ -144,7 +71,8 @@ static int report(sq_cli *cli, const sq_dyn_sweep_spec *spec, const sq_dyn_sweep
 
 static int run(sq_cli *cli)
 {
-    sq_dyn_sweep_spec spec = {0};
+    sq_dyn_sweep_options spec;
+    sq_dyn_sweep_defaults(&spec);
     int code = 0;
     const char *v;
     for (int i = 0; (v = sq_cli_opt_nth(cli, "vary", i)); i++) {
@@ -154,7 +82,9 @@ static int run(sq_cli *cli)
         }
         sq_status s = sq_dyn_axis_parse(cli->ctx, v, &spec.axis[i]);
         if (s != SQ_OK) {
-            code = sq_cli_fail(cli, s);
+            char detail[1024];
+            snprintf(detail, sizeof detail, "%s", sq_ctx_last_error(cli->ctx));
+            code = sq_cli_fail(cli, sq_error(cli->ctx, s, "--vary %s", detail));
             goto done;
         }
         spec.naxis = (size_t)i + 1;
@@ -176,26 +106,23 @@ static int run(sq_cli *cli)
     }
     if (nproc > 1)
         sq_cli_mpi_share(np, &spec.first, &spec.count);
-    sq_dyn_sweep_result *r = NULL;
-    sq_status s = sq_dyn_sweep(cli->ctx, m, &spec, &r);
+    sq_dyn_sweep_result res, *r = &res;
+    sq_status s = sq_dyn_sweep_run(cli->ctx, m, &spec, r);
     char msg[1024];
     snprintf(msg, sizeof msg, "%s", s == SQ_OK ? "" : sq_ctx_last_error(cli->ctx));
     sq_status all = sq_cli_mpi_gather_sweep(r, s, msg, sizeof msg);
     if (all != SQ_OK && s == SQ_OK)
         s = sq_error(cli->ctx, all, "%s", msg); /* another process failed */
     if (sq_cli_mpi_rank() > 0) { /* rank 0 reports and writes */
-        sq_dyn_sweep_free(r);
+        sq_dyn_sweep_result_free(r);
         sq_dyn_model_free(m);
         code = s == SQ_OK ? 0 : sq_cli_fail(cli, s);
         goto done;
     }
-    if (s == SQ_OK && cli->out_dir) {
-        s = write_csv(cli, &spec, r);
-        if (s == SQ_OK)
-            s = plot(cli, &spec, r);
-    }
+    if (s == SQ_OK && cli->out_dir)
+        s = sq_dyn_sweep_write(cli->ctx, cli->out_dir, &spec, r);
     code = s == SQ_OK ? report(cli, &spec, r) : sq_cli_fail(cli, s);
-    sq_dyn_sweep_free(r);
+    sq_dyn_sweep_result_free(r);
     sq_dyn_model_free(m);
 done:
     sq_dyn_axis_clear(&spec.axis[0]);

@@ -14,7 +14,7 @@ static inline sq_dyn_model *model_from(sq_ctx *ctx, const char *text)
     sq_dyn_model *m = NULL;
     if (sq_config_parse_string(ctx, "test.ini", text, &cfg) != SQ_OK)
         return NULL;
-    sq_status s = sq_dyn_load(ctx, cfg, &m);
+    sq_status s = sq_dyn_model_create(ctx, cfg, &m);
     if (sq_config_finish(ctx, cfg) != SQ_OK || s != SQ_OK) {
         fprintf(stderr, "model: %s\n", sq_ctx_last_error(ctx));
         sq_dyn_model_free(m);

@@ -28,8 +28,8 @@ static void test_belt_stability(sq_ctx *ctx)
     const double mass = 2, k = 3, c = 0.2, N = 1.5;
     for (double beta = 0.05; beta < 0.3; beta += 0.1) {
         m->frictions[0].beta = beta;
-        sq_dyn_stability_result *r = NULL;
-        SQ_CHECK_STATUS(sq_dyn_stability(ctx, m, &r), SQ_OK, ctx);
+        sq_dyn_stability_result r_r = {0}, *r = &r_r;
+        SQ_CHECK_STATUS(sq_dyn_stability_run(ctx, m, NULL, r), SQ_OK, ctx);
         if (!r)
             continue;
         double sigma = (beta * N - c) / (2 * mass);
@@ -39,7 +39,7 @@ static void test_belt_stability(sq_ctx *ctx)
         SQ_CHECK(r->stable == (beta * N < c), "unstable exactly when beta N > c");
         double mu = 0.6 - beta * 0.5;
         SQ_CHECK_REL(r->x_eq[0], mu * N / k, 1e-10, "equilibrium mu(v) N / k");
-        sq_dyn_stability_free(r);
+        sq_dyn_stability_result_free(r);
     }
     sq_dyn_model_free(m);
 }
@@ -62,8 +62,8 @@ static void test_stick_slip(sq_ctx *ctx, sq_dyn_method method, double rtol)
     const double k = 4, N = 2, v = 0.1, mus = 0.4, muk = 0.25, w = 2;
     const double D = (mus - muk) * N / k;
     const double T = 2 * D / v + (M_PI + 2 * atan(v / (w * D))) / w;
-    sq_dyn_result *r = NULL;
-    SQ_CHECK_STATUS(sq_dyn_simulate(ctx, m, NULL, &r), SQ_OK, ctx);
+    sq_dyn_simulate_result r_r = {0}, *r = &r_r;
+    SQ_CHECK_STATUS(sq_dyn_simulate_run(ctx, m, NULL, r), SQ_OK, ctx);
     if (r) {
         SQ_CHECK(r->classification == SQ_DYN_LIMIT_CYCLE, "stick-slip is a limit cycle");
         SQ_CHECK_REL(r->period_s, T, rtol, "stick-slip period closed form");
@@ -84,7 +84,7 @@ static void test_stick_slip(sq_ctx *ctx, sq_dyn_method method, double rtol)
             }
         SQ_CHECK(got, "a complete stick phase was recorded");
     }
-    sq_dyn_result_free(r);
+    sq_dyn_simulate_result_free(r);
     sq_dyn_model_free(m);
 }
 
@@ -104,21 +104,21 @@ static void test_shin(sq_ctx *ctx)
     for (int i = 0; i < 5; i++) {
         double beta = 0.02 + 0.015 * i;
         m->frictions[0].beta = beta;
-        sq_dyn_stability_result *r = NULL;
-        SQ_CHECK_STATUS(sq_dyn_stability(ctx, m, &r), SQ_OK, ctx);
+        sq_dyn_stability_result r_r = {0}, *r = &r_r;
+        SQ_CHECK_STATUS(sq_dyn_stability_run(ctx, m, NULL, r), SQ_OK, ctx);
         if (!r)
             continue;
         double want = fmax(-c / 2, (2 * N * beta - c) / 2);
         SQ_CHECK_REL(r->max_real, want, 1e-7, "Shin: max((2 N beta - c) / 2m, -c / 2m)");
         SQ_CHECK(r->stable == (N * beta <= c / 2 + 1e-12), "Shin boundary N beta = c/2");
-        sq_dyn_stability_free(r);
+        sq_dyn_stability_result_free(r);
     }
     /* on the boundary the real part vanishes */
     m->frictions[0].beta = 0.05;
-    sq_dyn_stability_result *r = NULL;
-    if (sq_dyn_stability(ctx, m, &r) == SQ_OK)
+    sq_dyn_stability_result r_r = {0}, *r = &r_r;
+    if (sq_dyn_stability_run(ctx, m, NULL, r) == SQ_OK)
         SQ_CHECK_ABS(r->max_real, 0, 1e-9, "Shin: real part 0 at N beta = c/2");
-    sq_dyn_stability_free(r);
+    sq_dyn_stability_result_free(r);
     sq_dyn_model_free(m);
 }
 
@@ -145,8 +145,8 @@ static void test_mode_coupling(sq_ctx *ctx)
         double complex l1 = (K11 + K22 + disc) / 2, l2 = (K11 + K22 - disc) / 2;
         double want = fmax(fabs(cimag(csqrt(-l1))), fabs(cimag(csqrt(-l2))));
         want = fmax(want, fmax(creal(csqrt(-l1)), creal(csqrt(-l2))));
-        sq_dyn_stability_result *r = NULL;
-        SQ_CHECK_STATUS(sq_dyn_stability(ctx, m, &r), SQ_OK, ctx);
+        sq_dyn_stability_result r_r = {0}, *r = &r_r;
+        SQ_CHECK_STATUS(sq_dyn_stability_run(ctx, m, NULL, r), SQ_OK, ctx);
         if (!r)
             continue;
         double flutter = mus[i] > 0.4166666666667;
@@ -159,7 +159,7 @@ static void test_mode_coupling(sq_ctx *ctx)
             SQ_CHECK_ABS(r->max_real, 0, 1e-8, "no flutter below the threshold: real part 0");
         SQ_CHECK(r->stable == !flutter, "flutter exactly above the threshold");
         (void)want;
-        sq_dyn_stability_free(r);
+        sq_dyn_stability_result_free(r);
     }
     sq_dyn_model_free(m);
 }
@@ -207,8 +207,8 @@ static void test_energy(sq_ctx *ctx)
     const double e0 = energy(m->x0, m->v0);
     for (int method = 0; method < 2; method++) {
         m->method = method ? SQ_DYN_RK4 : SQ_DYN_ADAPTIVE;
-        sq_dyn_result *r = NULL;
-        SQ_CHECK_STATUS(sq_dyn_simulate(ctx, m, NULL, &r), SQ_OK, ctx);
+        sq_dyn_simulate_result r_r = {0}, *r = &r_r;
+        SQ_CHECK_STATUS(sq_dyn_simulate_run(ctx, m, NULL, r), SQ_OK, ctx);
         if (!r)
             continue;
         double worst = 0;
@@ -216,7 +216,7 @@ static void test_energy(sq_ctx *ctx)
             worst = fmax(worst, fabs(energy(r->x + 2 * i, r->v + 2 * i) - e0));
         /* CVODE at rtol 1e-8 over ~20 periods; RK4 h = 0.01: h^4 omega^5 t ~ 1e-7 */
         SQ_CHECK_REL(e0 + worst, e0, method ? 1e-6 : 1e-5, "energy conserved");
-        sq_dyn_result_free(r);
+        sq_dyn_simulate_result_free(r);
     }
     sq_dyn_model_free(m);
 }
@@ -227,16 +227,16 @@ static void test_sweep(sq_ctx *ctx)
     sq_dyn_model *m = model_from(ctx, shin);
     if (!m)
         return;
-    sq_dyn_sweep_spec spec = {0};
+    sq_dyn_sweep_options spec = {0};
     SQ_CHECK_STATUS(sq_dyn_axis_parse(ctx, "friction f.beta=0:0.1:11", &spec.axis[0]), SQ_OK, ctx);
     SQ_CHECK_STATUS(sq_dyn_axis_parse(ctx, "damper cp.damping=0.1:0.1:1", &spec.axis[1]), SQ_OK,
                     ctx);
     spec.naxis = 2;
-    sq_dyn_sweep_result *r1 = NULL, *r2 = NULL;
+    sq_dyn_sweep_result r1_r = {0}, *r1 = &r1_r, r2_r = {0}, *r2 = &r2_r;
     sq_ctx_set_threads(ctx, 1);
-    SQ_CHECK_STATUS(sq_dyn_sweep(ctx, m, &spec, &r1), SQ_OK, ctx);
+    SQ_CHECK_STATUS(sq_dyn_sweep_run(ctx, m, &spec, r1), SQ_OK, ctx);
     sq_ctx_set_threads(ctx, 2);
-    SQ_CHECK_STATUS(sq_dyn_sweep(ctx, m, &spec, &r2), SQ_OK, ctx);
+    SQ_CHECK_STATUS(sq_dyn_sweep_run(ctx, m, &spec, r2), SQ_OK, ctx);
     if (r1 && r2) {
         SQ_CHECK(r1->npoint == 11, "11 points");
         SQ_CHECK(memcmp(r1->max_real, r2->max_real, r1->npoint * sizeof(double)) == 0,
@@ -246,29 +246,29 @@ static void test_sweep(sq_ctx *ctx)
                          "Shin closed form at each sweep point");
         /* a share of the points (one process of squeal-mpi): the same numbers there,
          * "not computed" elsewhere; a share beyond the points is refused */
-        sq_dyn_sweep_result *rs = NULL;
+        sq_dyn_sweep_result rs_r = {0}, *rs = &rs_r;
         spec.first = 3;
         spec.count = 5;
-        SQ_CHECK_STATUS(sq_dyn_sweep(ctx, m, &spec, &rs), SQ_OK, ctx);
+        SQ_CHECK_STATUS(sq_dyn_sweep_run(ctx, m, &spec, rs), SQ_OK, ctx);
         for (size_t p = 0; rs && p < rs->npoint; p++) {
             int in = p >= 3 && p < 8;
             SQ_CHECK(in ? rs->max_real[p] == r1->max_real[p] && rs->stable[p] == r1->stable[p]
                         : isnan(rs->max_real[p]) && rs->stable[p] == -1,
                      in ? "share: the full sweep's numbers" : "outside the share: not computed");
         }
-        sq_dyn_sweep_free(rs);
+        sq_dyn_sweep_result_free(rs);
         spec.first = 8;
         spec.count = 4;
-        rs = NULL;
-        SQ_CHECK_STATUS(sq_dyn_sweep(ctx, m, &spec, &rs), SQ_ERR_USAGE, ctx);
+        rs = &rs_r;
+        SQ_CHECK_STATUS(sq_dyn_sweep_run(ctx, m, &spec, rs), SQ_ERR_USAGE, ctx);
         spec.first = spec.count = 0;
     }
     sq_dyn_axis_parse(ctx, "friction f.nothing=0:1:3", &spec.axis[1]);
-    sq_dyn_sweep_result *bad = NULL;
-    SQ_CHECK_STATUS(sq_dyn_sweep(ctx, m, &spec, &bad), SQ_ERR_INPUT, ctx);
+    sq_dyn_sweep_result bad_r = {0}, *bad = &bad_r;
+    SQ_CHECK_STATUS(sq_dyn_sweep_run(ctx, m, &spec, bad), SQ_ERR_INPUT, ctx);
     SQ_CHECK(strstr(sq_ctx_last_error(ctx), "accepted") != NULL, "unknown field names the keys");
-    sq_dyn_sweep_free(r1);
-    sq_dyn_sweep_free(r2);
+    sq_dyn_sweep_result_free(r1);
+    sq_dyn_sweep_result_free(r2);
     sq_dyn_axis_clear(&spec.axis[0]);
     sq_dyn_axis_clear(&spec.axis[1]);
     sq_dyn_model_free(m);

@@ -37,7 +37,7 @@ static sq_status load(sq_ctx *ctx, sq_dyn_model **m)
     *m = NULL;
     sq_status s = sq_config_parse_string(ctx, "alloc.ini", text, &cfg);
     if (s == SQ_OK) {
-        s = sq_dyn_load(ctx, cfg, m);
+        s = sq_dyn_model_create(ctx, cfg, m);
         if (s == SQ_OK && sq_config_finish(ctx, cfg) != SQ_OK) {
             fprintf(stderr, "%s\n", sq_ctx_last_error(ctx));
             s = SQ_ERR_INPUT;
@@ -70,31 +70,31 @@ static sq_status run(sq_ctx *ctx, stage what, sq_dyn_model *m)
     case STAGE_RK4:
     case STAGE_ADAPTIVE: {
         m->method = what == STAGE_RK4 ? SQ_DYN_RK4 : SQ_DYN_ADAPTIVE;
-        sq_dyn_result *r = NULL;
-        s = sq_dyn_simulate(ctx, m, NULL, &r);
-        sq_dyn_result_free(r);
+        sq_dyn_simulate_result r_r = {0}, *r = &r_r;
+        s = sq_dyn_simulate_run(ctx, m, NULL, r);
+        sq_dyn_simulate_result_free(r);
         break;
     }
     case STAGE_STABILITY: {
-        sq_dyn_stability_result *r = NULL;
-        s = sq_dyn_stability(ctx, m, &r);
-        sq_dyn_stability_free(r);
+        sq_dyn_stability_result r_r = {0}, *r = &r_r;
+        s = sq_dyn_stability_run(ctx, m, NULL, r);
+        sq_dyn_stability_result_free(r);
         break;
     }
     case STAGE_SWEEP: {
-        sq_dyn_sweep_spec spec = {0};
+        sq_dyn_sweep_options spec = {0};
         spec.naxis = 2;
         spec.simulate = 1;
         m->method = SQ_DYN_ADAPTIVE;
         s = sq_dyn_axis_parse(ctx, "friction pad_disc.beta=0:0.1:2", &spec.axis[0]);
         if (s == SQ_OK)
             s = sq_dyn_axis_parse(ctx, "damper cp.damping=0.1:0.2:2", &spec.axis[1]);
-        sq_dyn_sweep_result *r = NULL;
+        sq_dyn_sweep_result r_r = {0}, *r = &r_r;
         if (s == SQ_OK)
-            s = sq_dyn_sweep(ctx, m, &spec, &r);
+            s = sq_dyn_sweep_run(ctx, m, &spec, r);
         if (s == SQ_OK && r->nfailed)
             s = SQ_ERR_INTERNAL; /* every point of this model has an equilibrium and a run */
-        sq_dyn_sweep_free(r);
+        sq_dyn_sweep_result_free(r);
         sq_dyn_axis_clear(&spec.axis[0]);
         sq_dyn_axis_clear(&spec.axis[1]);
         break;

@@ -61,9 +61,9 @@ static void test_table_law(sq_ctx *ctx)
         }
         SQ_CHECK_REL(mt->frictions[0].mu_s, 0.6, 0, "table law: mu_s defaults to mu(0)");
         if (method == 0) {
-            sq_dyn_stability_result *sl = NULL, *st = NULL;
-            SQ_CHECK_STATUS(sq_dyn_stability(ctx, ml, &sl), SQ_OK, ctx);
-            SQ_CHECK_STATUS(sq_dyn_stability(ctx, mt, &st), SQ_OK, ctx);
+            sq_dyn_stability_result sl_r = {0}, *sl = &sl_r, st_r = {0}, *st = &st_r;
+            SQ_CHECK_STATUS(sq_dyn_stability_run(ctx, ml, NULL, sl), SQ_OK, ctx);
+            SQ_CHECK_STATUS(sq_dyn_stability_run(ctx, mt, NULL, st), SQ_OK, ctx);
             if (sl && st) {
                 SQ_CHECK_REL(st->max_real, (beta * N - c) / (2 * m), 1e-7,
                              "table law: real part (beta N - c) / 2m");
@@ -72,17 +72,17 @@ static void test_table_law(sq_ctx *ctx)
                              "table law: equilibrium mu(V) N / k");
                 SQ_CHECK(!st->stable, "beta N > c: unstable");
             }
-            sq_dyn_stability_free(sl);
-            sq_dyn_stability_free(st);
+            sq_dyn_stability_result_free(sl);
+            sq_dyn_stability_result_free(st);
         }
         /* with c = 2 > beta N steady sliding is stable, and from 0.05 m off the
          * equilibrium v_r stays near V > 0, where the two laws are the same function: the
          * runs agree to rounding */
         ml->dampers[0].damping = mt->dampers[0].damping = 2;
         ml->x0[0] = mt->x0[0] = (0.6 - beta * 0.5) * N / k + 0.05;
-        sq_dyn_result *rl = NULL, *rt = NULL;
-        SQ_CHECK_STATUS(sq_dyn_simulate(ctx, ml, NULL, &rl), SQ_OK, ctx);
-        SQ_CHECK_STATUS(sq_dyn_simulate(ctx, mt, NULL, &rt), SQ_OK, ctx);
+        sq_dyn_simulate_result rl_r = {0}, *rl = &rl_r, rt_r = {0}, *rt = &rt_r;
+        SQ_CHECK_STATUS(sq_dyn_simulate_run(ctx, ml, NULL, rl), SQ_OK, ctx);
+        SQ_CHECK_STATUS(sq_dyn_simulate_run(ctx, mt, NULL, rt), SQ_OK, ctx);
         if (rl && rt && rl->nt == rt->nt) {
             double worst = 0, scale = 0, vrmin = INFINITY;
             for (size_t i = 0; i < rl->nt; i++) {
@@ -96,17 +96,18 @@ static void test_table_law(sq_ctx *ctx)
         } else {
             SQ_CHECK(0, "both runs succeed with the same length");
         }
-        sq_dyn_result_free(rl);
-        sq_dyn_result_free(rt);
+        sq_dyn_simulate_result_free(rl);
+        sq_dyn_simulate_result_free(rt);
         /* with c = 0.2 < beta N it grows into stick-slip.  On the belt v_r >= 0 except on
          * the integrator's probes just past v_r = 0 (before the switch is located or, for
          * RK4, the next step boundary), where the even table and the signed linear_slope
          * law differ: the limit cycles agree to the integrators' accuracy */
         ml->dampers[0].damping = mt->dampers[0].damping = 0.2;
         ml->x0[0] = mt->x0[0] = 0.05;
-        rl = rt = NULL;
-        SQ_CHECK_STATUS(sq_dyn_simulate(ctx, ml, NULL, &rl), SQ_OK, ctx);
-        SQ_CHECK_STATUS(sq_dyn_simulate(ctx, mt, NULL, &rt), SQ_OK, ctx);
+        rl = &rl_r;
+        rt = &rt_r;
+        SQ_CHECK_STATUS(sq_dyn_simulate_run(ctx, ml, NULL, rl), SQ_OK, ctx);
+        SQ_CHECK_STATUS(sq_dyn_simulate_run(ctx, mt, NULL, rt), SQ_OK, ctx);
         if (rl && rt) {
             const double tol = method ? 1e-3 : 1e-6;
             SQ_CHECK(rl->nevent > 4, "the run sticks and slips");
@@ -118,8 +119,8 @@ static void test_table_law(sq_ctx *ctx)
             SQ_CHECK_REL(rt->stick_fraction, rl->stick_fraction, tol + 2 * ml->time_step / rl->period_s,
                          "table law: same stick fraction");
         }
-        sq_dyn_result_free(rl);
-        sq_dyn_result_free(rt);
+        sq_dyn_simulate_result_free(rl);
+        sq_dyn_simulate_result_free(rt);
         sq_dyn_model_free(ml);
         sq_dyn_model_free(mt);
     }
@@ -156,8 +157,8 @@ static void test_table_force(sq_ctx *ctx)
         if (!mo)
             continue;
         SQ_CHECK(mo->forces[0].ntable == 3, "three table rows");
-        sq_dyn_result *res = NULL;
-        SQ_CHECK_STATUS(sq_dyn_simulate(ctx, mo, NULL, &res), SQ_OK, ctx);
+        sq_dyn_simulate_result res_r = {0}, *res = &res_r;
+        SQ_CHECK_STATUS(sq_dyn_simulate_run(ctx, mo, NULL, res), SQ_OK, ctx);
         if (res) {
             double worst = 0, scale = 0;
             for (size_t i = 0; i < res->nt; i++) {
@@ -172,7 +173,7 @@ static void test_table_force(sq_ctx *ctx)
             SQ_CHECK_REL(scale + worst, scale, method ? 1e-7 : 1e-8,
                          "tabulated ramp force: closed-form ramp response by superposition");
         }
-        sq_dyn_result_free(res);
+        sq_dyn_simulate_result_free(res);
         sq_dyn_model_free(mo);
     }
 }
@@ -212,10 +213,11 @@ static void test_two_stuck(sq_ctx *ctx, sq_dyn_method method, double rtol)
     const double t3 = (musA * NA - kB * xB2 + kB * V * t2) / ((kA + kB) * V);
     SQ_CHECK(t1 < musA * NA / ((kA + kB) * V) && t3 > t2 && kB * xB2 <= musB * NB,
              "parameters give the event order B slips, B sticks, A slips");
-    sq_dyn_sim_options o = sq_dyn_sim_defaults();
+    sq_dyn_simulate_options o;
+    sq_dyn_simulate_defaults(&o);
     o.analyse = 0;
-    sq_dyn_result *r = NULL;
-    SQ_CHECK_STATUS(sq_dyn_simulate(ctx, mo, &o, &r), SQ_OK, ctx);
+    sq_dyn_simulate_result r_r = {0}, *r = &r_r;
+    SQ_CHECK_STATUS(sq_dyn_simulate_run(ctx, mo, &o, r), SQ_OK, ctx);
     if (r) {
         SQ_CHECK(r->mode[0] == SQ_DYN_STICK && r->mode[1] == SQ_DYN_STICK,
                  "both contacts start stuck");
@@ -239,7 +241,7 @@ static void test_two_stuck(sq_ctx *ctx, sq_dyn_method method, double rtol)
         SQ_CHECK_REL(r->x[2 * i], V * r->t[i], 1e-9, "A moves with the belt while both stick");
         SQ_CHECK_REL(r->x[2 * i + 1], V * r->t[i], 1e-9, "B moves with A while both stick");
     }
-    sq_dyn_result_free(r);
+    sq_dyn_simulate_result_free(r);
     sq_dyn_model_free(mo);
 }
 
@@ -266,10 +268,11 @@ static void test_separation(sq_ctx *ctx, sq_dyn_method method, double rtol)
     mo->method = method;
     const double wy = 2, A = 1, N0 = 2, ky = 4, wx = 1;
     const double half = acos(N0 / (ky * A)) / wy; /* half a free flight */
-    sq_dyn_sim_options o = sq_dyn_sim_defaults();
+    sq_dyn_simulate_options o;
+    sq_dyn_simulate_defaults(&o);
     o.analyse = 0;
-    sq_dyn_result *r = NULL;
-    SQ_CHECK_STATUS(sq_dyn_simulate(ctx, mo, &o, &r), SQ_OK, ctx);
+    sq_dyn_simulate_result r_r = {0}, *r = &r_r;
+    SQ_CHECK_STATUS(sq_dyn_simulate_run(ctx, mo, &o, r), SQ_OK, ctx);
     if (!r) {
         sq_dyn_model_free(mo);
         return;
@@ -310,7 +313,7 @@ static void test_separation(sq_ctx *ctx, sq_dyn_method method, double rtol)
         worst_free = fmax(worst_free, fabs(r->x[2 * i] - (x0 * cos(wx * tau) + v0 / wx * sin(wx * tau))));
     }
     SQ_CHECK_ABS(worst_free / scale, 0, 1e-6, "no friction in flight: x free harmonic");
-    sq_dyn_result_free(r);
+    sq_dyn_simulate_result_free(r);
     sq_dyn_model_free(mo);
 }
 

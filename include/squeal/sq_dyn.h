@@ -93,9 +93,11 @@ typedef struct {
                             * compiling its sliding equations with the system C compiler */
 } sq_dyn_model;
 
-/* Read and validate a model from the configuration.  Every problem is recorded in
- * cfg (sq_config_problem); the caller calls sq_config_finish.  *out is NULL on error. */
-sq_status sq_dyn_load(sq_ctx *ctx, sq_config *cfg, sq_dyn_model **out);
+/* Read and validate a model from the configuration ([dof], [spring], [damper], [force],
+ * [friction] and [simulate]; the [simulate] keys are part of the model so that a sweep can
+ * vary them).  Every problem is recorded in cfg (sq_config_problem); the caller calls
+ * sq_config_finish.  *out is NULL on error; free it with sq_dyn_model_free. */
+sq_status sq_dyn_model_create(sq_ctx *ctx, sq_config *cfg, sq_dyn_model **out);
 /* Re-check the numeric constraints (after a change of fields); SQ_ERR_INPUT with detail.
  * The [simulate] fields are checked when duration is set (not NAN). */
 sq_status sq_dyn_check(sq_ctx *ctx, const sq_dyn_model *model);
@@ -150,18 +152,32 @@ typedef struct {
     double *spectrum;         /* nfreq * ndof amplitude spectrum (m), row-major */
     int unsupported;          /* 1 when an unsupported dof group carries a net force */
     int stopped;              /* 1 when the run stopped early: the state left 1e12 */
-} sq_dyn_result;
+} sq_dyn_simulate_result;
 
+/* How a run is analysed (none of these is a config key: the model's [simulate] section
+ * says what is integrated). */
 typedef struct {
     int analyse;              /* 1: classify and compute the spectrum (default 1) */
     int keep_history;         /* 1: keep x/v/normal/mode arrays (default 1) */
     int spectrum;             /* 1: compute the spectrum and dominant frequency (default 1) */
-} sq_dyn_sim_options;
-sq_dyn_sim_options sq_dyn_sim_defaults(void);
+} sq_dyn_simulate_options;
+void sq_dyn_simulate_defaults(sq_dyn_simulate_options *opt);
+/* The defaults; the options have no keys of their own in the file (the [simulate] keys
+ * belong to the model, sq_dyn_model_create). */
+void sq_dyn_simulate_config(sq_config *cfg, sq_dyn_simulate_options *opt);
 
-sq_status sq_dyn_simulate(sq_ctx *ctx, const sq_dyn_model *model, const sq_dyn_sim_options *opt,
-                          sq_dyn_result **out);
-void sq_dyn_result_free(sq_dyn_result *r);
+/* Integrate the model over [simulate] duration into a caller-owned result (zeroed
+ * first; opt NULL: the defaults).  Free with sq_dyn_simulate_result_free whatever it
+ * returned. */
+sq_status sq_dyn_simulate_run(sq_ctx *ctx, const sq_dyn_model *model,
+                              const sq_dyn_simulate_options *opt, sq_dyn_simulate_result *result);
+/* Frees the result's contents (NULL and a zeroed result are fine) and zeroes it. */
+void sq_dyn_simulate_result_free(sq_dyn_simulate_result *result);
+/* Into dir (created when missing): time_history.csv, events.csv, spectrum.csv,
+ * time_history.png, phase_<dof>.png for the model's phase dofs and spectrum.png (the result
+ * of a run of model with keep_history and analyse). */
+sq_status sq_dyn_simulate_write(sq_ctx *ctx, const char *dir, const sq_dyn_model *model,
+                                const sq_dyn_simulate_result *result);
 
 /* Fixed-step RK4 from state (x, v) over nsteps steps of h (the thesis's scheme with the
  * standard stages; stick-slip switching at step boundaries).  For benchmarks and tests:
@@ -189,12 +205,22 @@ typedef struct {
     int marginal;             /* 1 when the largest real part is zero within rounding */
 } sq_dyn_stability_result;
 
+typedef struct {
+    int max_iterations;       /* Newton iterations for the equilibrium (default 100) */
+} sq_dyn_stability_options;
+void sq_dyn_stability_defaults(sq_dyn_stability_options *opt);
+/* The defaults; no config keys of their own (the model is the input). */
+void sq_dyn_stability_config(sq_config *cfg, sq_dyn_stability_options *opt);
+
 /* Solve the steady-sliding equilibrium and the eigenvalues of the sliding equations'
- * Jacobian there.  SQ_ERR_INPUT when no equilibrium exists (an unsupported dof group
- * under a net force, a contact without sliding speed); SQ_ERR_NOCONV when Newton fails. */
-sq_status sq_dyn_stability(sq_ctx *ctx, const sq_dyn_model *model,
-                           sq_dyn_stability_result **out);
-void sq_dyn_stability_free(sq_dyn_stability_result *r);
+ * Jacobian there, into a caller-owned result (zeroed first; opt NULL: the defaults).
+ * SQ_ERR_INPUT when no equilibrium exists (an unsupported dof group under a net force, a
+ * contact without sliding speed); SQ_ERR_NOCONV when Newton fails. */
+sq_status sq_dyn_stability_run(sq_ctx *ctx, const sq_dyn_model *model,
+                               const sq_dyn_stability_options *opt,
+                               sq_dyn_stability_result *result);
+/* Frees the result's contents (NULL and a zeroed result are fine) and zeroes it. */
+void sq_dyn_stability_result_free(sq_dyn_stability_result *result);
 
 /* Names of dofs in groups without ground support that carry a net force (for warnings):
  * writes a space-separated list into buf (empty when none) and their count into *count.
@@ -210,19 +236,24 @@ typedef struct {
     size_t count;             /* >= 1 (1: start only) */
 } sq_dyn_axis;
 
-/* Parse "section.key=START:STOP:COUNT"; SQ_ERR_USAGE with detail when malformed. */
+/* Parse "section.key=START:STOP:COUNT"; SQ_ERR_USAGE with detail (quoting text) when
+ * malformed. */
 sq_status sq_dyn_axis_parse(sq_ctx *ctx, const char *text, sq_dyn_axis *axis);
 void sq_dyn_axis_clear(sq_dyn_axis *axis);
 
 typedef struct {
     size_t naxis;             /* 1 or 2 */
     sq_dyn_axis axis[2];
-    int simulate;             /* also simulate each point */
+    int simulate;             /* 1: also simulate each point (default 0) */
     /* A share of the points, for a sweep split across processes (squeal-mpi): points
      * first .. first + count - 1 (p = i0 * n1 + i1) are computed, the others left NAN /
-     * -1 as "not computed".  count = 0: every point. */
+     * -1 as "not computed".  count = 0: every point (default). */
     size_t first, count;
-} sq_dyn_sweep_spec;
+} sq_dyn_sweep_options;
+/* No axes (the caller adds one or two), no simulation, every point. */
+void sq_dyn_sweep_defaults(sq_dyn_sweep_options *opt);
+/* The defaults; the axes are arguments, not config keys. */
+void sq_dyn_sweep_config(sq_config *cfg, sq_dyn_sweep_options *opt);
 
 typedef struct {
     size_t naxis, n0, n1, npoint; /* n1 = 1 for one axis; point p = i0 * n1 + i1 */
@@ -238,10 +269,16 @@ typedef struct {
 } sq_dyn_sweep_result;
 
 /* Evaluate every point in parallel (OpenMP, threads of ctx), each on its own copy of
- * the model: results do not depend on the thread count.  Progress through ctx. */
-sq_status sq_dyn_sweep(sq_ctx *ctx, const sq_dyn_model *model, const sq_dyn_sweep_spec *spec,
-                       sq_dyn_sweep_result **out);
-void sq_dyn_sweep_free(sq_dyn_sweep_result *r);
+ * the model: results do not depend on the thread count.  Progress through ctx.  Fills a
+ * caller-owned result (zeroed first). */
+sq_status sq_dyn_sweep_run(sq_ctx *ctx, const sq_dyn_model *model, const sq_dyn_sweep_options *opt,
+                           sq_dyn_sweep_result *result);
+/* Frees the result's contents (NULL and a zeroed result are fine) and zeroes it. */
+void sq_dyn_sweep_result_free(sq_dyn_sweep_result *result);
+/* Into dir (created when missing): sweep.csv and sweep.png (a map for two axes), the axes
+ * named as in opt. */
+sq_status sq_dyn_sweep_write(sq_ctx *ctx, const char *dir, const sq_dyn_sweep_options *opt,
+                             const sq_dyn_sweep_result *result);
 
 #ifdef __cplusplus
 }

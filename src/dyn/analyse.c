@@ -58,7 +58,7 @@ static size_t smooth_size(size_t n)
 
 /* Hann-windowed one-sided amplitude spectrum (core's sq_spectrum_hann) of every dof about
  * its offset over the last samples of [i0, i1) (a smooth FFT length). */
-static sq_status spectrum(sq_ctx *ctx, sq_dyn_result *r, size_t i0, size_t i1, double dt)
+static sq_status spectrum(sq_ctx *ctx, sq_dyn_simulate_result *r, size_t i0, size_t i1, double dt)
 {
     const size_t L = smooth_size(i1 - i0), n = r->ndof, nf = L / 2 + 1;
     i0 = i1 - L;
@@ -80,7 +80,7 @@ static sq_status spectrum(sq_ctx *ctx, sq_dyn_result *r, size_t i0, size_t i1, d
 }
 
 /* Peak of dof j's spectrum (above DC), refined by a parabola through three bins. */
-static double dominant(const sq_dyn_result *r, size_t j)
+static double dominant(const sq_dyn_simulate_result *r, size_t j)
 {
     const size_t n = r->ndof;
     size_t best = 0;
@@ -101,7 +101,7 @@ static double dominant(const sq_dyn_result *r, size_t j)
 }
 
 /* Fraction of samples [i0, i1) with some contact stuck. */
-static double stick_fraction(const sq_dyn_result *r, size_t i0, size_t i1)
+static double stick_fraction(const sq_dyn_simulate_result *r, size_t i0, size_t i1)
 {
     size_t stuck = 0;
     for (size_t i = i0; i < i1; i++) {
@@ -130,7 +130,7 @@ static window_stats stats(const double *x, size_t stride, size_t i0, size_t i1)
                           fmax(fabs(lo), fabs(hi))};
 }
 
-sq_status dyn_analyse(sq_ctx *ctx, const sq_dyn_model *m, sq_dyn_result *r, int want_spectrum)
+sq_status dyn_analyse(sq_ctx *ctx, const sq_dyn_model *m, sq_dyn_simulate_result *r, int want_spectrum)
 {
     const size_t n = r->ndof, nt = r->nt;
     const double dt = m->time_step;

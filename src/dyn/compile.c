@@ -26,10 +26,16 @@ typedef struct {
     dyn_slip_fn fn; /* NULL: this source failed to build; do not try again */
 } kernel;
 
+/* The process-wide table of loaded kernels.  kernels_lock guards all three statics below
+ * (kernels, nkernels, unavailable): every read and write of them is made with it held, and
+ * it stays held across a build, so two threads that need the same source build it once.
+ * Process-wide, not per sq_ctx, because what it caches is process-wide too: a dlopen'ed
+ * shared object lives as long as the process and is the same code for every context, and
+ * a sweep's per-thread contexts must all find the one build. */
+static pthread_mutex_t kernels_lock = PTHREAD_MUTEX_INITIALIZER;
 static kernel kernels[DYN_KERNELS];
 static size_t nkernels;
 static int unavailable; /* no compiler could be started or no cache made: stop trying */
-static pthread_mutex_t kernels_lock = PTHREAD_MUTEX_INITIALIZER;
 
 /* FNV-1a, 64 bits. */
 static uint64_t fnv1a(const char *s, size_t n, uint64_t h)
@@ -187,7 +193,7 @@ void dyn_compile(sq_ctx *ctx, const dyn_sys *S, int enabled, dyn_compiled *out)
     pthread_mutex_lock(&kernels_lock);
     const int off = unavailable;
     pthread_mutex_unlock(&kernels_lock);
-    if (off || dyn_emit(S, &out->src) != 0) {
+    if (off || dyn_emit(ctx, S, &out->src) != 0) {
         dyn_source_clear(&out->src);
         return;
     }

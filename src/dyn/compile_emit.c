@@ -29,7 +29,7 @@ static void put(dyn_source *src, const char *fmt, ...)
         size_t cap = src->cap ? 2 * src->cap : 16384;
         while (k >= 0 && cap - src->len <= (size_t)k)
             cap *= 2;
-        char *t = realloc(src->text, cap);
+        char *t = sq_realloc(src->ctx, src->text, cap, 1);
         if (!t) {
             src->fail = 1;
             return;
@@ -49,7 +49,7 @@ static size_t coef(dyn_source *src, double v)
         return src->cursor++;
     if (src->np == src->pcap) {
         size_t cap = src->pcap ? 2 * src->pcap : 64;
-        double *p = realloc(src->p, cap * sizeof *p);
+        double *p = sq_realloc(src->ctx, src->p, cap, sizeof *p);
         if (!p) {
             src->fail = 1;
             return 0;
@@ -176,11 +176,12 @@ int dyn_compilable(const dyn_sys *S)
     return 1;
 }
 
-int dyn_emit(const dyn_sys *S, dyn_source *src)
+int dyn_emit(sq_ctx *ctx, const dyn_sys *S, dyn_source *src)
 {
     const int n = S->n;
     memset(src, 0, sizeof *src);
-    src->row = malloc((2 * (size_t)n + 1) * sizeof *src->row);
+    src->ctx = ctx;
+    src->row = sq_malloc(ctx, 2 * (size_t)n + 1, sizeof *src->row);
     if (!src->row)
         return -1;
     put(src, "/* squeal: the sliding equations of a lumped model, RK4 while every contact slips "

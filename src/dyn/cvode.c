@@ -65,7 +65,7 @@ static int roots(sunrealtype t, N_Vector yv, sunrealtype *g, void *user)
     return 0;
 }
 
-sq_status dyn_run_cvode(sq_ctx *ctx, dyn_sys *S, const sq_dyn_model *m, sq_dyn_result *r)
+sq_status dyn_run_cvode(sq_ctx *ctx, dyn_sys *S, const sq_dyn_model *m, sq_dyn_simulate_result *r)
 {
     const int n1 = S->n + 1, ny = 2 * n1, nc = S->nc;
     sq_status st = SQ_OK;

@@ -19,6 +19,7 @@ typedef long (*dyn_slip_fn)(const double *p, double *y, double h, long k, long k
 
 /* Generated source and its coefficient array. */
 typedef struct {
+    sq_ctx *ctx;        /* allocations go through it */
     char *text;
     size_t len, cap;
     double *p;
@@ -32,7 +33,7 @@ typedef struct {
 /* The model can be compiled: no table forces or table friction laws, n <= the maximum. */
 int dyn_compilable(const dyn_sys *S);
 /* Emit the source; 0, or -1 when out of memory (src is then cleared by the caller). */
-int dyn_emit(const dyn_sys *S, dyn_source *src);
+int dyn_emit(sq_ctx *ctx, const dyn_sys *S, dyn_source *src);
 void dyn_source_clear(dyn_source *src);
 
 /* A compiled model: fn and its coefficients, or fn = NULL when the generic evaluation must

@@ -92,6 +92,8 @@ static inline double dyn_normal(const dyn_sys *S, int i, const double *y)
 
 /* strdup through sq_calloc (so a failing-allocator test reaches it); NULL for NULL. */
 char *dyn_strdup(sq_ctx *ctx, const char *s);
+/* dir/name after creating dir (sq_make_dirs); NULL when either fails. */
+char *dyn_out_path(sq_ctx *ctx, const char *dir, const char *name);
 
 /* Build / free the compiled system. */
 sq_status dyn_sys_build(sq_ctx *ctx, const sq_dyn_model *m, dyn_sys *S);
@@ -236,19 +238,19 @@ void dyn_initial_modes(dyn_sys *S, double t, double *y, unsigned char *mode, sig
                        double *a);
 
 /* Integrators fill r->t/x/v/normal/mode (nt samples) and r->events. */
-sq_status dyn_run_rk4(sq_ctx *ctx, dyn_sys *S, const sq_dyn_model *m, sq_dyn_result *r);
-sq_status dyn_run_cvode(sq_ctx *ctx, dyn_sys *S, const sq_dyn_model *m, sq_dyn_result *r);
+sq_status dyn_run_rk4(sq_ctx *ctx, dyn_sys *S, const sq_dyn_model *m, sq_dyn_simulate_result *r);
+sq_status dyn_run_cvode(sq_ctx *ctx, dyn_sys *S, const sq_dyn_model *m, sq_dyn_simulate_result *r);
 
 /* Result helpers used by both integrators. */
-sq_status dyn_result_alloc(sq_ctx *ctx, sq_dyn_result *r, size_t ndof, size_t ncontact,
+sq_status dyn_result_alloc(sq_ctx *ctx, sq_dyn_simulate_result *r, size_t ndof, size_t ncontact,
                            size_t nt);
-void dyn_record(const dyn_sys *S, sq_dyn_result *r, size_t k, double t, const double *y,
+void dyn_record(const dyn_sys *S, sq_dyn_simulate_result *r, size_t k, double t, const double *y,
                 const unsigned char *mode);
-sq_status dyn_add_event(sq_ctx *ctx, sq_dyn_result *r, double t, int contact, int from, int to,
+sq_status dyn_add_event(sq_ctx *ctx, sq_dyn_simulate_result *r, double t, int contact, int from, int to,
                         double x_slider);
 
 /* Long-time analysis: classification, period, amplitudes, spectrum (FFTW). */
-sq_status dyn_analyse(sq_ctx *ctx, const sq_dyn_model *m, sq_dyn_result *r, int spectrum);
+sq_status dyn_analyse(sq_ctx *ctx, const sq_dyn_model *m, sq_dyn_simulate_result *r, int spectrum);
 
 /* A state is far beyond any physical response: stop and call it divergent. */
 #define DYN_BLOWUP 1e12

@@ -23,7 +23,7 @@ static size_t tokens(char *s, char **tok, size_t max)
 }
 
 /* Allocation through the context (so a failing-allocator test reaches it); a failure sets
- * *nomem, which sq_dyn_load turns into SQ_ERR_NOMEM. */
+ * *nomem, which sq_dyn_model_create turns into SQ_ERR_NOMEM. */
 static void *lcalloc(sq_ctx *ctx, int *nomem, size_t n, size_t size)
 {
     void *p = sq_calloc(ctx, n, size);
@@ -117,9 +117,13 @@ static int read_table(sq_ctx *ctx, int *nomem, sq_config *cfg, const char *sec, 
                       const char *file, const char *xcol, const char *ycol, size_t *n,
                       double **x, double **y)
 {
-    char *path = file[0] == '/' ? sq_strdup(file) : sq_path_join(sq_config_dir(cfg), file);
+    char *path = file[0] == '/' ? lstrdup(ctx, nomem, file) : sq_path_join(sq_config_dir(cfg), file);
     sq_csv csv = {0};
     int ok = 0;
+    if (!path) {
+        *nomem = 1;
+        return -1;
+    }
     if (sq_csv_read(ctx, path, &csv) != SQ_OK) {
         sq_config_problem(cfg, sec, key, "%s = %s in [%s]: %s", key, file, sec,
                           sq_ctx_last_error(ctx));
@@ -407,7 +411,7 @@ static void read_simulate(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model 
     read_flags(ctx, nomem, cfg, m, "phase", m->phase);
 }
 
-sq_status sq_dyn_load(sq_ctx *ctx, sq_config *cfg, sq_dyn_model **out)
+sq_status sq_dyn_model_create(sq_ctx *ctx, sq_config *cfg, sq_dyn_model **out)
 {
     *out = NULL;
     sq_dyn_model *m = sq_calloc(ctx, 1, sizeof *m);

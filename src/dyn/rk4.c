@@ -59,7 +59,7 @@ DYN_INLINE int trigger(const dyn_sys *S, int i, const double *y, const unsigned 
 
 /* Mode changes at the start of a step.  Returns 1 when a mode changed. */
 static int switch_modes(sq_ctx *ctx, dyn_sys *S, double t, double *y, unsigned char *mode,
-                        signed char *dir, double *a, sq_dyn_result *r, int *fail)
+                        signed char *dir, double *a, sq_dyn_simulate_result *r, int *fail)
 {
     int changed = 0;
     for (int i = 0; i < S->nc; i++) {
@@ -96,7 +96,7 @@ static int blown_up(const double *y, int ny)
 
 /* The state left DYN_BLOWUP after nt - 1 steps, at t: an error for a bare run, a recorded
  * run stops there (nt samples) and is classified divergent. */
-static sq_status left_bound(sq_ctx *ctx, sq_dyn_result *r, size_t nt, double t)
+static sq_status left_bound(sq_ctx *ctx, sq_dyn_simulate_result *r, size_t nt, double t)
 {
     if (!r)
         return sq_error(ctx, SQ_ERR_UNSTABLE, "the state left %g at t = %g s", DYN_BLOWUP, t);
@@ -110,7 +110,7 @@ static sq_status left_bound(sq_ctx *ctx, sq_dyn_result *r, size_t nt, double t)
  * after which the state left DYN_BLOWUP.  A recorded run goes one step at a time, checked
  * and recorded as rk4_steps does; w (nc) takes the slip directions. */
 static size_t compiled_steps(dyn_sys *S, const dyn_compiled *K, double *y, double h, size_t k,
-                             size_t nsteps, sq_dyn_result *r, const unsigned char *mode,
+                             size_t nsteps, sq_dyn_simulate_result *r, const unsigned char *mode,
                              const signed char *dir, double *w, int *blowup)
 {
     const int ny = 2 * (S->n + 1);
@@ -139,7 +139,7 @@ static size_t compiled_steps(dyn_sys *S, const dyn_compiled *K, double *y, doubl
  * contact slips (the common case, and all of steady sliding) the stages skip the stick
  * and separation branches. */
 DYN_INLINE sq_status rk4_steps(sq_ctx *ctx, dyn_sys *S, double *y, double h, size_t nsteps,
-                               sq_dyn_result *r, unsigned char *mode, signed char *dir,
+                               sq_dyn_simulate_result *r, unsigned char *mode, signed char *dir,
                                double *w, const dyn_compiled *K, const int n)
 {
     const int ny = 2 * (n + 1);
@@ -179,7 +179,7 @@ DYN_INLINE sq_status rk4_steps(sq_ctx *ctx, dyn_sys *S, double *y, double h, siz
 }
 
 static sq_status rk4_loop(sq_ctx *ctx, dyn_sys *S, double *y, double h, size_t nsteps,
-                          sq_dyn_result *r, int compile)
+                          sq_dyn_simulate_result *r, int compile)
 {
     dyn_compiled K;
     dyn_compile(ctx, S, compile, &K);
@@ -211,7 +211,7 @@ static sq_status rk4_loop(sq_ctx *ctx, dyn_sys *S, double *y, double h, size_t n
     return st;
 }
 
-sq_status dyn_run_rk4(sq_ctx *ctx, dyn_sys *S, const sq_dyn_model *m, sq_dyn_result *r)
+sq_status dyn_run_rk4(sq_ctx *ctx, dyn_sys *S, const sq_dyn_model *m, sq_dyn_simulate_result *r)
 {
     const int n1 = S->n + 1;
     double *y = sq_calloc(ctx, 2 * (size_t)n1, sizeof *y);

@@ -18,9 +18,20 @@ const char *sq_dyn_mode_name(sq_dyn_contact_mode m)
     return (unsigned)m < 3 ? names[m] : "unknown";
 }
 
-sq_dyn_sim_options sq_dyn_sim_defaults(void) { return (sq_dyn_sim_options){1, 1, 1}; }
+void sq_dyn_simulate_defaults(sq_dyn_simulate_options *opt)
+{
+    opt->analyse = 1;
+    opt->keep_history = 1;
+    opt->spectrum = 1;
+}
 
-void sq_dyn_result_free(sq_dyn_result *r)
+void sq_dyn_simulate_config(sq_config *cfg, sq_dyn_simulate_options *opt)
+{
+    (void)cfg;
+    sq_dyn_simulate_defaults(opt);
+}
+
+void sq_dyn_simulate_result_free(sq_dyn_simulate_result *r)
 {
     if (!r)
         return;
@@ -34,10 +45,10 @@ void sq_dyn_result_free(sq_dyn_result *r)
     free(r->offset);
     free(r->freq);
     free(r->spectrum);
-    free(r);
+    memset(r, 0, sizeof *r);
 }
 
-sq_status dyn_result_alloc(sq_ctx *ctx, sq_dyn_result *r, size_t ndof, size_t nc, size_t nt)
+sq_status dyn_result_alloc(sq_ctx *ctx, sq_dyn_simulate_result *r, size_t ndof, size_t nc, size_t nt)
 {
     r->ndof = ndof;
     r->ncontact = nc;
@@ -55,7 +66,7 @@ sq_status dyn_result_alloc(sq_ctx *ctx, sq_dyn_result *r, size_t ndof, size_t nc
     return SQ_OK;
 }
 
-void dyn_record(const dyn_sys *S, sq_dyn_result *r, size_t k, double t, const double *y,
+void dyn_record(const dyn_sys *S, sq_dyn_simulate_result *r, size_t k, double t, const double *y,
                 const unsigned char *mode)
 {
     const size_t n = r->ndof, nc = r->ncontact;
@@ -68,7 +79,7 @@ void dyn_record(const dyn_sys *S, sq_dyn_result *r, size_t k, double t, const do
     }
 }
 
-sq_status dyn_add_event(sq_ctx *ctx, sq_dyn_result *r, double t, int contact, int from, int to,
+sq_status dyn_add_event(sq_ctx *ctx, sq_dyn_simulate_result *r, double t, int contact, int from, int to,
                         double x_slider)
 {
     if (r->nevent >= 16 && (r->nevent & (r->nevent - 1)) == 0) { /* grow at powers of two */
@@ -86,11 +97,15 @@ sq_status dyn_add_event(sq_ctx *ctx, sq_dyn_result *r, double t, int contact, in
     return SQ_OK;
 }
 
-sq_status sq_dyn_simulate(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_sim_options *opt,
-                          sq_dyn_result **out)
+sq_status sq_dyn_simulate_run(sq_ctx *ctx, const sq_dyn_model *m,
+                              const sq_dyn_simulate_options *opt, sq_dyn_simulate_result *r)
 {
-    *out = NULL;
-    sq_dyn_sim_options o = opt ? *opt : sq_dyn_sim_defaults();
+    memset(r, 0, sizeof *r);
+    sq_dyn_simulate_options o;
+    if (opt)
+        o = *opt;
+    else
+        sq_dyn_simulate_defaults(&o);
     if (!isfinite(m->duration))
         return sq_error(ctx, SQ_ERR_INPUT,
                         "%s: no [simulate] section: give [simulate] duration (s) to simulate",
@@ -98,14 +113,9 @@ sq_status sq_dyn_simulate(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_sim_o
     sq_status st = sq_dyn_check(ctx, m);
     if (st != SQ_OK)
         return st;
-    sq_dyn_result *r = sq_calloc(ctx, 1, sizeof *r);
-    if (!r)
-        return SQ_ERR_NOMEM;
     dyn_sys S;
-    if ((st = dyn_sys_build(ctx, m, &S)) != SQ_OK) {
-        free(r);
+    if ((st = dyn_sys_build(ctx, m, &S)) != SQ_OK)
         return st;
-    }
     size_t nt = (size_t)floor(m->duration / m->time_step + 1e-9) + 1;
     if ((st = dyn_result_alloc(ctx, r, m->ndof, m->nfriction, nt)) != SQ_OK)
         goto fail;
@@ -133,10 +143,9 @@ sq_status sq_dyn_simulate(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_sim_o
         r->mode = NULL;
     }
     dyn_sys_free(&S);
-    *out = r;
     return SQ_OK;
 fail:
     dyn_sys_free(&S);
-    sq_dyn_result_free(r);
+    sq_dyn_simulate_result_free(r);
     return st;
 }

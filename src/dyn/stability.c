@@ -14,14 +14,25 @@
 
 #include "dyn_impl.h"
 
-void sq_dyn_stability_free(sq_dyn_stability_result *r)
+void sq_dyn_stability_defaults(sq_dyn_stability_options *opt)
+{
+    opt->max_iterations = 100;
+}
+
+void sq_dyn_stability_config(sq_config *cfg, sq_dyn_stability_options *opt)
+{
+    (void)cfg;
+    sq_dyn_stability_defaults(opt);
+}
+
+void sq_dyn_stability_result_free(sq_dyn_stability_result *r)
 {
     if (!r)
         return;
     free(r->x_eq);
     free(r->normal_eq);
     free(r->eig);
-    free(r);
+    memset(r, 0, sizeof *r);
 }
 
 static int cmp_eig(const void *pa, const void *pb)
@@ -71,9 +82,39 @@ static int min_norm_solve(int n, double *J, double *b, double *V, double *s, dou
     return 0;
 }
 
-sq_status sq_dyn_stability(sq_ctx *ctx, const sq_dyn_model *m, sq_dyn_stability_result **out)
+/* The displacement scale of the difference steps: lchar or the largest |y_j|. */
+static double length_scale(const double *y, int n, double lchar)
 {
-    *out = NULL;
+    double xs = lchar;
+    for (int j = 0; j < n; j++)
+        xs = fmax(xs, fabs(y[j]));
+    return xs;
+}
+
+/* Central difference of the sliding accelerations with respect to state slot `slot` (step
+ * h): column i of the n accelerations into col[i * stride].  yp, ap, am are workspace. */
+static void diff_column(dyn_sys *S, const double *y, int ny, int slot, double h,
+                        unsigned char *mode, signed char *dir, double *yp, double *ap,
+                        double *am, double *col, int stride)
+{
+    memcpy(yp, y, (size_t)ny * sizeof *y);
+    yp[slot] = y[slot] + h;
+    slide(S, yp, mode, dir, ap);
+    yp[slot] = y[slot] - h;
+    slide(S, yp, mode, dir, am);
+    for (int i = 0; i < S->n; i++)
+        col[i * stride] = (ap[i] - am[i]) / (2 * h);
+}
+
+sq_status sq_dyn_stability_run(sq_ctx *ctx, const sq_dyn_model *m,
+                               const sq_dyn_stability_options *opt, sq_dyn_stability_result *r)
+{
+    memset(r, 0, sizeof *r);
+    sq_dyn_stability_options o;
+    if (opt)
+        o = *opt;
+    else
+        sq_dyn_stability_defaults(&o);
     for (size_t i = 0; i < m->nfriction; i++)
         if (m->frictions[i].speed == 0)
             return sq_error(ctx, SQ_ERR_INPUT,
@@ -94,12 +135,11 @@ sq_status sq_dyn_stability(sq_ctx *ctx, const sq_dyn_model *m, sq_dyn_stability_
     if (st != SQ_OK)
         return st;
     const int n = S.n, n1 = n + 1, ny = 2 * n1, N2 = 2 * n;
-    sq_dyn_stability_result *r = sq_calloc(ctx, 1, sizeof *r);
     double *w = sq_calloc(ctx, (size_t)(4 * ny + 4 * n1 + n * n + 4 * N2 * N2 + 4 * N2 + 8),
                           sizeof *w);
     unsigned char *mode = sq_calloc(ctx, (size_t)S.nc + 1, 1);
     signed char *dir = sq_calloc(ctx, (size_t)S.nc + 1, 1);
-    if (!r || !w || !mode || !dir) {
+    if (!w || !mode || !dir) {
         st = SQ_ERR_NOMEM;
         goto fail;
     }
@@ -123,24 +163,14 @@ sq_status sq_dyn_stability(sq_ctx *ctx, const sq_dyn_model *m, sq_dyn_stability_
         vscale = fmax(vscale, fabs(S.c[i].speed));
     /* Newton on a(x, v = 0) = 0, minimum-norm steps (rigid modes without force) */
     int converged = 0;
-    for (int it = 0; it < 100 && !converged; it++) {
+    for (int it = 0; it < o.max_iterations && !converged; it++) {
         if (slide(&S, y, mode, dir, a)) {
             st = sq_error(ctx, SQ_ERR_SINGULAR, "singular contact constraint");
             goto fail;
         }
-        double xs = lchar;
+        double xs = length_scale(y, n, lchar);
         for (int j = 0; j < n; j++)
-            xs = fmax(xs, fabs(y[j]));
-        for (int j = 0; j < n; j++) {
-            double h = 1e-6 * (fabs(y[j]) + xs);
-            memcpy(yp, y, (size_t)ny * sizeof *y);
-            yp[j] = y[j] + h;
-            slide(&S, yp, mode, dir, ap);
-            yp[j] = y[j] - h;
-            slide(&S, yp, mode, dir, am);
-            for (int i = 0; i < n; i++)
-                J[i * n + j] = (ap[i] - am[i]) / (2 * h);
-        }
+            diff_column(&S, y, ny, j, 1e-6 * (fabs(y[j]) + xs), mode, dir, yp, ap, am, J + j, n);
         for (int i = 0; i < n; i++)
             rhs[i] = -a[i];
         /* the eigenvalue arrays are free until the Newton iteration ends */
@@ -157,7 +187,7 @@ sq_status sq_dyn_stability(sq_ctx *ctx, const sq_dyn_model *m, sq_dyn_stability_
     }
     if (!converged) {
         st = sq_error(ctx, SQ_ERR_NOCONV, "Newton did not find the steady-sliding equilibrium in "
-                                          "100 iterations");
+                                          "%d iterations", o.max_iterations);
         goto fail;
     }
     slide(&S, y, mode, dir, a);
@@ -173,9 +203,7 @@ sq_status sq_dyn_stability(sq_ctx *ctx, const sq_dyn_model *m, sq_dyn_stability_
     memcpy(r->x_eq, y, (size_t)n * sizeof *y);
     memcpy(r->normal_eq, S.N, (size_t)S.nc * sizeof *S.N);
     /* first-order Jacobian A = [[0, I], [da/dx, da/dv]] */
-    double xs = lchar;
-    for (int j = 0; j < n; j++)
-        xs = fmax(xs, fabs(y[j]));
+    double xs = length_scale(y, n, lchar);
     memset(A, 0, (size_t)(N2 * N2) * sizeof *A);
     for (int j = 0; j < n; j++)
         A[j * N2 + n + j] = 1;
@@ -183,13 +211,7 @@ sq_status sq_dyn_stability(sq_ctx *ctx, const sq_dyn_model *m, sq_dyn_stability_
         for (int part = 0; part < 2; part++) {
             int slot = part ? n1 + j : j;
             double h = part ? 1e-6 * vscale : 1e-6 * (fabs(y[j]) + xs);
-            memcpy(yp, y, (size_t)ny * sizeof *y);
-            yp[slot] = y[slot] + h;
-            slide(&S, yp, mode, dir, ap);
-            yp[slot] = y[slot] - h;
-            slide(&S, yp, mode, dir, am);
-            for (int i = 0; i < n; i++)
-                A[(n + i) * N2 + part * n + j] = (ap[i] - am[i]) / (2 * h);
+            diff_column(&S, y, ny, slot, h, mode, dir, yp, ap, am, A + n * N2 + part * n + j, N2);
         }
     if (LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'N', N2, A, N2, wr, wi, NULL, 1, NULL, 1) != 0) {
         st = sq_error(ctx, SQ_ERR_NOCONV, "LAPACK dgeev did not converge");
@@ -218,13 +240,12 @@ sq_status sq_dyn_stability(sq_ctx *ctx, const sq_dyn_model *m, sq_dyn_stability_
     free(mode);
     free(dir);
     dyn_sys_free(&S);
-    *out = r;
     return SQ_OK;
 fail:
     free(w);
     free(mode);
     free(dir);
     dyn_sys_free(&S);
-    sq_dyn_stability_free(r);
+    sq_dyn_stability_result_free(r);
     return st;
 }

@@ -20,7 +20,7 @@ sq_status sq_dyn_axis_parse(sq_ctx *ctx, const char *text, sq_dyn_axis *axis)
     if (!eq || eq == text || sscanf(eq + 1, "%lf:%lf:%ld%c", &a, &b, &count, &tail) != 3 ||
         !isfinite(a) || !isfinite(b) || count < 1 || count > 1000000)
         return sq_error(ctx, SQ_ERR_USAGE,
-                        "--vary '%s': expected section.key=START:STOP:COUNT with finite START, "
+                        "'%s': expected section.key=START:STOP:COUNT with finite START, "
                         "STOP and COUNT in [1, 1000000]", text);
     axis->path = sq_calloc(ctx, (size_t)(eq - text) + 1, 1);
     if (!axis->path)
@@ -41,7 +41,18 @@ void sq_dyn_axis_clear(sq_dyn_axis *axis)
     memset(axis, 0, sizeof *axis);
 }
 
-void sq_dyn_sweep_free(sq_dyn_sweep_result *r)
+void sq_dyn_sweep_defaults(sq_dyn_sweep_options *opt)
+{
+    memset(opt, 0, sizeof *opt);
+}
+
+void sq_dyn_sweep_config(sq_config *cfg, sq_dyn_sweep_options *opt)
+{
+    (void)cfg;
+    sq_dyn_sweep_defaults(opt);
+}
+
+void sq_dyn_sweep_result_free(sq_dyn_sweep_result *r)
 {
     if (!r)
         return;
@@ -53,7 +64,7 @@ void sq_dyn_sweep_free(sq_dyn_sweep_result *r)
     free(r->classification);
     free(r->amplitude);
     free(r->period_s);
-    free(r);
+    memset(r, 0, sizeof *r);
 }
 
 /* Points a thread takes at a time (a point costs tens of microseconds). */
@@ -68,11 +79,11 @@ static double axis_value(const sq_dyn_axis *ax, size_t i)
 /* One grid point on the thread's own model copy (its results start "not computed", NAN / -1,
  * from alloc_result).  A point without equilibrium or whose run
  * fails is recorded as failed; running out of memory stops the sweep (SQ_ERR_NOMEM). */
-static sq_status eval_point(sq_ctx *tctx, sq_dyn_model *mc, const sq_dyn_sweep_spec *spec,
+static sq_status eval_point(sq_ctx *tctx, sq_dyn_model *mc, const sq_dyn_sweep_options *spec,
                             sq_dyn_sweep_result *r, size_t p, size_t *failed)
 {
-    sq_dyn_stability_result *s = NULL;
-    sq_status st = sq_dyn_stability(tctx, mc, &s);
+    sq_dyn_stability_result sr, *s = &sr;
+    sq_status st = sq_dyn_stability_run(tctx, mc, NULL, s);
     if (st == SQ_ERR_NOMEM)
         return st;
     if (st == SQ_OK) {
@@ -87,14 +98,16 @@ static sq_status eval_point(sq_ctx *tctx, sq_dyn_model *mc, const sq_dyn_sweep_s
     } else {
         (*failed)++;
     }
-    sq_dyn_stability_free(s);
+    sq_dyn_stability_result_free(s);
     if (!spec->simulate)
         return SQ_OK;
-    sq_dyn_sim_options o = sq_dyn_sim_defaults();
+    sq_dyn_simulate_options o;
+    sq_dyn_simulate_defaults(&o);
     o.keep_history = 0;
     o.spectrum = 0;
-    sq_dyn_result *res = NULL;
-    if ((st = sq_dyn_simulate(tctx, mc, &o, &res)) != SQ_OK) {
+    sq_dyn_simulate_result rr, *res = &rr;
+    if ((st = sq_dyn_simulate_run(tctx, mc, &o, res)) != SQ_OK) {
+        sq_dyn_simulate_result_free(res);
         (*failed)++;
         return st == SQ_ERR_NOMEM ? st : SQ_OK;
     }
@@ -105,11 +118,11 @@ static sq_status eval_point(sq_ctx *tctx, sq_dyn_model *mc, const sq_dyn_sweep_s
         if (mc->classify[j])
             amp = fmax(amp, res->amplitude[j]);
     r->amplitude[p] = amp;
-    sq_dyn_result_free(res);
+    sq_dyn_simulate_result_free(res);
     return SQ_OK;
 }
 
-static sq_status alloc_result(sq_ctx *ctx, const sq_dyn_sweep_spec *spec, sq_dyn_sweep_result *r)
+static sq_status alloc_result(sq_ctx *ctx, const sq_dyn_sweep_options *spec, sq_dyn_sweep_result *r)
 {
     r->naxis = spec->naxis;
     r->n0 = spec->axis[0].count;
@@ -141,7 +154,7 @@ static sq_status alloc_result(sq_ctx *ctx, const sq_dyn_sweep_spec *spec, sq_dyn
 }
 
 /* Resolve the varied fields of model copy mc. */
-static sq_status resolve(sq_ctx *ctx, sq_dyn_model *mc, const sq_dyn_sweep_spec *spec,
+static sq_status resolve(sq_ctx *ctx, sq_dyn_model *mc, const sq_dyn_sweep_options *spec,
                          double **f)
 {
     f[1] = NULL;
@@ -154,7 +167,7 @@ static sq_status resolve(sq_ctx *ctx, sq_dyn_model *mc, const sq_dyn_sweep_spec 
 }
 
 /* Every point must be a valid model before anything runs (bad input: nothing written). */
-static sq_status check_points(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_sweep_spec *spec,
+static sq_status check_points(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_sweep_options *spec,
                               const sq_dyn_sweep_result *r)
 {
     sq_dyn_model *mc = sq_dyn_model_copy(ctx, m);
@@ -171,7 +184,7 @@ static sq_status check_points(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_s
             if (st != SQ_OK) {
                 char detail[512];
                 snprintf(detail, sizeof detail, "%s", sq_ctx_last_error(ctx));
-                sq_error(ctx, st, "--vary %s = %g%s: %s", spec->axis[0].path, r->value0[i],
+                sq_error(ctx, st, "sweep axis %s = %g%s: %s", spec->axis[0].path, r->value0[i],
                          f[1] ? " (with the second parameter)" : "", detail);
             }
         }
@@ -179,28 +192,26 @@ static sq_status check_points(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_s
     return st;
 }
 
-sq_status sq_dyn_sweep(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_sweep_spec *spec,
-                       sq_dyn_sweep_result **out)
+sq_status sq_dyn_sweep_run(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_sweep_options *spec,
+                           sq_dyn_sweep_result *r)
 {
-    *out = NULL;
+    memset(r, 0, sizeof *r);
     if (spec->naxis < 1 || spec->naxis > 2)
         return sq_error(ctx, SQ_ERR_USAGE, "a sweep varies one or two parameters (got %zu)",
                         spec->naxis);
     if (spec->simulate && !isfinite(m->duration))
-        return sq_error(ctx, SQ_ERR_INPUT, "--simulate needs a [simulate] section with duration");
-    sq_dyn_sweep_result *r = sq_calloc(ctx, 1, sizeof *r);
-    if (!r)
-        return SQ_ERR_NOMEM;
+        return sq_error(ctx, SQ_ERR_INPUT,
+                        "simulating every sweep point needs a [simulate] section with duration");
     sq_status st = alloc_result(ctx, spec, r);
     if (st == SQ_OK)
         st = check_points(ctx, m, spec, r);
     if (st != SQ_OK) {
-        sq_dyn_sweep_free(r);
+        sq_dyn_sweep_result_free(r);
         return st;
     }
     const size_t np = r->npoint;
     if (spec->count > 0 && (spec->first >= np || spec->count > np - spec->first)) {
-        sq_dyn_sweep_free(r);
+        sq_dyn_sweep_result_free(r);
         return sq_error(ctx, SQ_ERR_USAGE, "sweep share %zu..%zu outside the %zu points",
                         spec->first, spec->first + spec->count - 1, np);
     }
@@ -262,12 +273,11 @@ sq_status sq_dyn_sweep(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_sweep_sp
             sq_ctx_free(tctx);
     }
     if (nomem || cancel) {
-        sq_dyn_sweep_free(r);
+        sq_dyn_sweep_result_free(r);
         return nomem ? sq_error(ctx, SQ_ERR_NOMEM, "out of memory in the sweep")
                      : sq_error(ctx, SQ_ERR_INTERNAL, "the sweep was cancelled");
     }
     sq_progress(ctx, 1.0, "sweep");
     r->nfailed = failed;
-    *out = r;
     return SQ_OK;
 }
