@@ -163,11 +163,19 @@ done:
     return ok ? 0 : -1;
 }
 
+/* Section i of kind ("dof", "spring", ...), its label copied into *name. */
+static const char *named_section(sq_ctx *ctx, int *nomem, sq_config *cfg, const char *kind,
+                                 size_t i, char **name)
+{
+    const char *sec = sq_config_section(cfg, kind, i);
+    *name = lstrdup(ctx, nomem, sq_config_section_label(sec));
+    return sec;
+}
+
 static void read_dofs(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model *m)
 {
     for (size_t i = 0; i < m->ndof; i++) {
-        const char *sec = sq_config_section(cfg, "dof", i);
-        m->dofs[i].name = lstrdup(ctx, nomem, sq_config_section_label(sec));
+        const char *sec = named_section(ctx, nomem, cfg, "dof", i, &m->dofs[i].name);
         sq_config_real(cfg, sec, "mass", &m->dofs[i].mass, SQ_POSITIVE("kg"));
     }
 }
@@ -175,17 +183,15 @@ static void read_dofs(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model *m)
 static void read_elements(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model *m)
 {
     for (size_t i = 0; i < m->nspring; i++) {
-        const char *sec = sq_config_section(cfg, "spring", i);
         sq_dyn_spring *s = &m->springs[i];
-        s->name = lstrdup(ctx, nomem, sq_config_section_label(sec));
+        const char *sec = named_section(ctx, nomem, cfg, "spring", i, &s->name);
         read_pair(ctx, nomem, cfg, m, sec, &s->a, &s->b);
         sq_config_real(cfg, sec, "stiffness", &s->stiffness, SQ_ANY_OR(0, "N/m"));
         sq_config_real(cfg, sec, "cubic", &s->cubic, SQ_ANY_OR(0, "N/m^3"));
     }
     for (size_t i = 0; i < m->ndamper; i++) {
-        const char *sec = sq_config_section(cfg, "damper", i);
         sq_dyn_damper *d = &m->dampers[i];
-        d->name = lstrdup(ctx, nomem, sq_config_section_label(sec));
+        const char *sec = named_section(ctx, nomem, cfg, "damper", i, &d->name);
         read_pair(ctx, nomem, cfg, m, sec, &d->a, &d->b);
         sq_config_real(cfg, sec, "damping", &d->damping, SQ_NONNEGATIVE_OR(0, "N s/m"));
     }
@@ -194,9 +200,8 @@ static void read_elements(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model 
 static void read_forces(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model *m)
 {
     for (size_t i = 0; i < m->nforce; i++) {
-        const char *sec = sq_config_section(cfg, "force", i);
         sq_dyn_force *f = &m->forces[i];
-        f->name = lstrdup(ctx, nomem, sq_config_section_label(sec));
+        const char *sec = named_section(ctx, nomem, cfg, "force", i, &f->name);
         const char *dof = NULL, *table = NULL;
         if (sq_config_string(cfg, sec, "dof", &dof, 1, NULL) > 0)
             f->dof = want_dof(cfg, m, sec, "dof", dof);
@@ -301,9 +306,8 @@ static void read_law(sq_ctx *ctx, int *nomem, sq_config *cfg, const char *sec, s
 static void read_frictions(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model *m)
 {
     for (size_t i = 0; i < m->nfriction; i++) {
-        const char *sec = sq_config_section(cfg, "friction", i);
         sq_dyn_friction *c = &m->frictions[i];
-        c->name = lstrdup(ctx, nomem, sq_config_section_label(sec));
+        const char *sec = named_section(ctx, nomem, cfg, "friction", i, &c->name);
         const char *s = NULL, *cn = NULL;
         c->counter = SQ_DYN_GROUND;
         if (sq_config_string(cfg, sec, "slider", &s, 1, NULL) > 0)
