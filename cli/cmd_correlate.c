@@ -29,88 +29,7 @@ static void doubt_text(int d, const sq_ema_correlate_options *o, char *buf, size
         snprintf(buf + l, size - l, "%sdev>%g%%", l ? "," : "", o->max_deviation_pct);
 }
 
-static int write_outputs(sq_cli *cli, const sq_ema_mode_set *an, const sq_ema_correlation *c,
-                         size_t na, const sq_ema_mode_set *test)
-{
-    sq_ctx *ctx = cli->ctx;
-    size_t nt = test->n, ncol = 2 + 4 * na;
-    double *d = calloc(nt * ncol + 1, sizeof *d);
-    char **hdr = calloc(ncol, sizeof *hdr);
-    sq_status st = (!d || !hdr) ? SQ_ERR_NOMEM : SQ_OK;
-    if (!st) {
-        hdr[0] = strdup("test_mode");
-        hdr[1] = strdup("test_frequency_hz");
-    }
-    for (size_t a = 0; !st && a < na; a++) {
-        static const char *const part[] = {"frequency_hz", "deviation_percent", "mac", "doubt"};
-        for (int j = 0; j < 4; j++) {
-            size_t len = strlen(an[a].method) + 24;
-            hdr[2 + 4 * a + (size_t)j] = malloc(len);
-            if (hdr[2 + 4 * a + (size_t)j])
-                snprintf(hdr[2 + 4 * a + (size_t)j], len, "%s_%s", an[a].method, part[j]);
-        }
-    }
-    for (size_t j = 0; !st && j < ncol; j++)
-        if (!hdr[j])
-            st = SQ_ERR_NOMEM;
-    for (size_t t = 0; !st && t < nt; t++) {
-        double *row = d + t * ncol;
-        row[0] = (double)t + 1;
-        row[1] = test->modes[t].freq_hz;
-        for (size_t a = 0; a < na; a++) {
-            const sq_ema_pair *p = &c[a].pairs[t];
-            row[2 + 4 * a] = p->analysis < an[a].n ? an[a].modes[p->analysis].freq_hz : NAN;
-            row[3 + 4 * a] = p->deviation_pct;
-            row[4 + 4 * a] = p->mac;
-            row[5 + 4 * a] = p->doubt;
-        }
-    }
-    char *path = st ? NULL : sq_cli_out_path(cli, "correlation.csv");
-    if (!st) {
-        sq_table tb = {nt, ncol, (const char *const *)hdr, d};
-        st = path ? sq_csv_write(ctx, path, &tb, "deviation_percent = 100 (f_analysis - f_test) / f_test; "
-                                  "doubt: sum of 1 MAC low, 2 ambiguous, 4 unpaired, 8 deviation above the limit")
-                  : SQ_ERR_IO;
-    }
-    free(path);
-    for (size_t a = 0; !st && a < na; a++) {
-        if (!c[a].mac)
-            continue;
-        char name[96];
-        size_t n = c[a].nanalysis * c[a].ntest;
-        double *m = calloc(n * 3 + 1, sizeof *m);
-        if (!m) {
-            st = SQ_ERR_NOMEM;
-            break;
-        }
-        for (size_t i = 0; i < c[a].nanalysis; i++)
-            for (size_t t = 0; t < c[a].ntest; t++) {
-                double *row = m + 3 * (i * c[a].ntest + t);
-                row[0] = (double)i + 1;
-                row[1] = (double)t + 1;
-                row[2] = c[a].mac[i * c[a].ntest + t];
-            }
-        static const char *const mh[] = {"analysis_mode", "test_mode", "mac"};
-        sq_table tm = {n, 3, mh, m};
-        snprintf(name, sizeof name, "mac_%s.csv", an[a].method);
-        path = sq_cli_out_path(cli, name);
-        st = path ? sq_csv_write(ctx, path, &tm, "modal assurance criterion") : SQ_ERR_IO;
-        free(path);
-        free(m);
-        snprintf(name, sizeof name, "mac_%s.png", an[a].method);
-        path = st ? NULL : sq_cli_out_path(cli, name);
-        if (!st)
-            st = path ? sq_ema_plot_mac(ctx, path, &c[a]) : SQ_ERR_IO;
-        free(path);
-    }
-    for (size_t j = 0; hdr && j < ncol; j++)
-        free(hdr[j]);
-    free(hdr);
-    free(d);
-    return sq_cli_fail(cli, st);
-}
-
-static int report(sq_cli *cli, const sq_ema_mode_set *an, const sq_ema_correlation *c, size_t na,
+static int report(sq_cli *cli, const sq_ema_mode_set *an, const sq_ema_correlate_result *c, size_t na,
                   const sq_ema_mode_set *test, const sq_ema_correlate_options *co)
 {
     size_t nt = test->n;
@@ -214,7 +133,7 @@ static int run(sq_cli *cli)
         return 2;
     co.in_plane = sq_cli_opt(cli, "in-plane") != NULL;
     sq_ema_mode_set an[MAXA], test;
-    sq_ema_correlation c[MAXA];
+    sq_ema_correlate_result c[MAXA];
     memset(an, 0, sizeof an);
     memset(c, 0, sizeof c);
     memset(&test, 0, sizeof test);
@@ -222,15 +141,15 @@ static int run(sq_cli *cli)
     for (size_t a = 0; !st && a < na; a++)
         st = sq_ema_modes_read(cli->ctx, cli->args[a], &an[a]);
     for (size_t a = 0; !st && a < na; a++)
-        st = sq_ema_correlate(cli->ctx, &an[a], &test, &co, &c[a]);
+        st = sq_ema_correlate_run(cli->ctx, &an[a], &test, &co, &c[a]);
     int code = sq_cli_fail(cli, st);
     if (!code && cli->out_dir)
-        code = write_outputs(cli, an, c, na, &test);
+        code = sq_cli_fail(cli, sq_ema_correlate_write(cli->ctx, cli->out_dir, &test, an, c, na));
     if (!code)
         code = report(cli, an, c, na, &test, &co);
     for (size_t a = 0; a < na; a++) {
         sq_ema_mode_set_free(&an[a]);
-        sq_ema_correlation_free(&c[a]);
+        sq_ema_correlate_result_free(&c[a]);
     }
     sq_ema_mode_set_free(&test);
     return code;

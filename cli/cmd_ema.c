@@ -10,26 +10,6 @@
 #include "squeal/sq_ema.h"
 #include "squeal/sq_core.h"
 
-typedef struct {
-    sq_uff_file uff;
-    sq_ema_frf frf;
-    sq_ema_stab stab;
-    sq_ema_modal modal;
-    sq_ema_sdof *sdof;   /* peak / circle results */
-    size_t nsdof;
-    int method;          /* 0 lscf, 1 peak, 2 circle */
-    int manual;
-} ema_run;
-
-static void ema_free(ema_run *r)
-{
-    sq_uff_file_free(&r->uff);
-    sq_ema_frf_free(&r->frf);
-    sq_ema_stab_free(&r->stab);
-    sq_ema_modal_free(&r->modal);
-    free(r->sdof);
-}
-
 /* "--select 51.5,142,278" into freq[]; returns the count or -1. */
 static int parse_list(const char *text, double *freq, int max)
 {
@@ -50,90 +30,7 @@ static int parse_list(const char *text, double *freq, int max)
     return n;
 }
 
-static const char *const method_name[3] = {"lscf", "peak", "circle"};
-
-static int write_outputs(sq_cli *cli, ema_run *r)
-{
-    sq_ctx *ctx = cli->ctx;
-    sq_status st = SQ_OK;
-    char *path = NULL;
-    size_t nm = r->method ? r->nsdof : r->modal.nmodes, nch = r->frf.nch;
-    /* modes.csv */
-    static const char *const mh[] = {"mode", "frequency_hz", "damping_ratio", "mpc", "mpd_deg"};
-    double *d = calloc(nm * 5 + 1, sizeof *d);
-    if (!d)
-        return sq_cli_fail(cli, SQ_ERR_NOMEM);
-    for (size_t m = 0; m < nm; m++) {
-        double row[5] = {(double)m + 1, r->method ? r->sdof[m].freq_hz : r->modal.modes[m].freq_hz,
-                         r->method ? r->sdof[m].zeta : r->modal.modes[m].zeta,
-                         r->method ? NAN : r->modal.modes[m].mpc,
-                         r->method ? NAN : r->modal.modes[m].mpd_deg};
-        memcpy(d + 5 * m, row, sizeof row);
-    }
-    sq_table t = {nm, 5, mh, d};
-    char comment[200];
-    snprintf(comment, sizeof comment, "squeal ema (%s): damping_ratio = -Re(s)/|s|%s",
-             method_name[r->method],
-             r->frf.exp_tau > 0 ? ", corrected for the exponential window" : "");
-    path = sq_cli_out_path(cli, "modes.csv");
-    st = path ? sq_csv_write(ctx, path, &t, comment) : SQ_ERR_IO;
-    free(path);
-    free(d);
-    if (!st && r->method == 0) {
-        static const char *const sh[] = {"mode", "node", "direction", "real", "imag"};
-        d = calloc(nm * nch * 5 + 1, sizeof *d);
-        if (!d)
-            return sq_cli_fail(cli, SQ_ERR_NOMEM);
-        for (size_t m = 0; m < nm; m++)
-            for (size_t c = 0; c < nch; c++) {
-                double row[5] = {(double)m + 1, r->frf.dof_node[c], r->frf.dof_dir[c],
-                                 creal(r->modal.modes[m].shape[c]), cimag(r->modal.modes[m].shape[c])};
-                memcpy(d + 5 * (m * nch + c), row, sizeof row);
-            }
-        sq_table ts = {nm * nch, 5, sh, d};
-        path = sq_cli_out_path(cli, "shapes.csv");
-        st = path ? sq_csv_write(ctx, path, &ts, "mode shapes, largest component 1") : SQ_ERR_IO;
-        free(path);
-        free(d);
-        static const char *const ph[] = {"order", "frequency_hz", "damping_ratio",
-                                         "stable_frequency", "stable_damping", "stable_vector"};
-        size_t np = r->stab.npoles;
-        d = calloc(np * 6 + 1, sizeof *d);
-        if (!d)
-            return sq_cli_fail(cli, SQ_ERR_NOMEM);
-        for (size_t i = 0; i < np; i++) {
-            const sq_ema_pole *p = &r->stab.poles[i];
-            double row[6] = {p->order, p->freq_hz, p->zeta, (p->flags & SQ_EMA_STAB_FREQ) != 0,
-                             (p->flags & SQ_EMA_STAB_DAMP) != 0, (p->flags & SQ_EMA_STAB_VEC) != 0};
-            memcpy(d + 6 * i, row, sizeof row);
-        }
-        sq_table tp = {np, 6, ph, d};
-        path = st ? NULL : sq_cli_out_path(cli, "poles.csv");
-        if (!st)
-            st = path ? sq_csv_write(ctx, path, &tp, "LSCF poles of the stabilisation diagram")
-                      : SQ_ERR_IO;
-        free(path);
-        free(d);
-        path = st ? NULL : sq_cli_out_path(cli, "stabilisation.png");
-        if (!st)
-            st = path ? sq_ema_plot_stab(ctx, path, &r->frf, &r->stab) : SQ_ERR_IO;
-        free(path);
-        path = st ? NULL : sq_cli_out_path(cli, "synthesis.png");
-        if (!st)
-            st = path ? sq_ema_plot_synth(ctx, path, &r->frf, &r->modal) : SQ_ERR_IO;
-        free(path);
-        sq_uff_file shapes;
-        if (!st && !(st = sq_ema_modal_to_uff(ctx, &r->frf, &r->modal, &shapes))) {
-            path = sq_cli_out_path(cli, "shapes.uff");
-            st = path ? sq_uff_write(ctx, path, &shapes, 0) : SQ_ERR_IO;
-            free(path);
-            sq_uff_file_free(&shapes);
-        }
-    }
-    return sq_cli_fail(cli, st);
-}
-
-static cJSON *shape_json(const ema_run *r, size_t m)
+static cJSON *shape_json(const sq_ema_fit_result *r, size_t m)
 {
     cJSON *o = cJSON_CreateObject();
     cJSON *nodes = cJSON_AddArrayToObject(o, "nodes"), *dirs = cJSON_AddArrayToObject(o, "directions");
@@ -147,13 +44,13 @@ static cJSON *shape_json(const ema_run *r, size_t m)
     return o;
 }
 
-static int report(sq_cli *cli, const ema_run *r, const sq_ema_lscf_options *opt)
+static int report(sq_cli *cli, const sq_ema_fit_result *r, const sq_ema_lscf_options *opt)
 {
-    size_t nm = r->method ? r->nsdof : r->modal.nmodes;
+    size_t nm = r->method != SQ_EMA_FIT_LSCF ? r->nsdof : r->modal.nmodes;
     if (cli->json) {
         cJSON *doc = cJSON_CreateObject();
         cJSON_AddStringToObject(doc, "method", "ema");
-        cJSON_AddStringToObject(doc, "estimator", method_name[r->method]);
+        cJSON_AddStringToObject(doc, "estimator", sq_ema_fit_method_name(r->method));
         if (r->method == 0) {
             cJSON_AddStringToObject(doc, "selection", r->manual ? "manual" : "automatic");
             cJSON *crit = cJSON_AddObjectToObject(doc, "stability_criteria");
@@ -231,13 +128,21 @@ static int run(sq_cli *cli)
         return 2;
     if (fmax > 0 && fmax <= fmin)
         return sq_cli_usage_error(cli, "--fmax %g must be above --fmin %g", fmax, fmin);
-    ema_run r = {0};
+    sq_ema_fit_options opt;
+    sq_ema_fit_defaults(&opt);
+    opt.fmin = fmin;
+    opt.fmax = fmax;
+    opt.exp_tau = tau;
+    opt.threshold = threshold;
+    opt.lscf.order_max = (int)order_max;
     const char *method = sq_cli_opt(cli, "method");
     if (method) {
-        for (r.method = 0; r.method < 3 && strcmp(method, method_name[r.method]) != 0; r.method++) {
-        }
-        if (r.method == 3)
+        int m = 0;
+        while (m < 3 && strcmp(method, sq_ema_fit_method_name((sq_ema_fit_method)m)) != 0)
+            m++;
+        if (m == 3)
             return sq_cli_usage_error(cli, "--method %s: accepted: lscf | peak | circle", method);
+        opt.method = (sq_ema_fit_method)m;
     }
     double sel[256];
     int nsel = 0;
@@ -245,33 +150,21 @@ static int run(sq_cli *cli)
     if (select && (nsel = parse_list(select, sel, 256)) <= 0)
         return sq_cli_usage_error(cli, "--select %s: expected frequencies in Hz separated by "
                                   "commas, each > 0", select);
-    r.manual = nsel > 0;
-    sq_ema_lscf_options opt;
-    sq_ema_lscf_defaults(&opt);
-    opt.order_max = (int)order_max;
-    sq_status st = sq_uff_read(ctx, cli->args[0], &r.uff);
+    opt.select_hz = sel;
+    opt.nselect = (size_t)nsel;
+    sq_uff_file uff;
+    sq_ema_fit_result r;
+    memset(&r, 0, sizeof r);
+    sq_status st = sq_uff_read(ctx, cli->args[0], &uff);
     if (!st)
-        st = sq_ema_frf_from_uff(ctx, &r.uff, fmin, fmax, &r.frf);
-    if (!st && tau >= 0)
-        r.frf.exp_tau = tau;
-    if (!st && r.method == 0) {
-        st = sq_ema_lscf(ctx, &r.frf, &opt, &r.stab);
-        if (!st)
-            st = r.manual ? sq_ema_select_manual(ctx, &r.stab, sel, (size_t)nsel)
-                          : sq_ema_select_auto(ctx, &opt, &r.stab);
-        if (!st)
-            st = sq_ema_lsfd(ctx, &r.frf, r.stab.sel, r.stab.nsel, &r.modal);
-    } else if (!st) {
-        st = sq_ema_peak_pick(ctx, &r.frf, threshold, &r.sdof, &r.nsdof);
-        for (size_t m = 0; !st && r.method == 2 && m < r.nsdof; m++)
-            st = sq_ema_circle_fit(ctx, &r.frf, r.frf.nch, r.sdof[m].freq_hz, &r.sdof[m]);
-    }
+        st = sq_ema_fit_run(ctx, &uff, &opt, &r);
     int code = st ? sq_cli_fail(cli, st) : 0;
     if (!code && cli->out_dir)
-        code = write_outputs(cli, &r);
+        code = sq_cli_fail(cli, sq_ema_fit_write(ctx, cli->out_dir, &r));
     if (!code)
-        code = report(cli, &r, &opt);
-    ema_free(&r);
+        code = report(cli, &r, &opt.lscf);
+    sq_ema_fit_result_free(&r);
+    sq_uff_file_free(&uff);
     return code;
 }
 

@@ -126,7 +126,7 @@ int main(void)
 
     /* Clean data: H1 = H2 = the analytic receptance; coherence 1. */
     simulate(&rec, 4, 0.0, 0);
-    SQ_CHECK_STATUS(sq_ema_frf_estimate(ctx, &rec, &opt, &res), SQ_OK, ctx);
+    SQ_CHECK_STATUS(sq_ema_frf_run(ctx, &rec, &opt, &res), SQ_OK, ctx);
     SQ_CHECK(res.nimpacts == 4 && res.nused == 4, "four impacts found and used");
     SQ_CHECK_REL(res.impacts[2].peak_n, 120.0, 1e-3, "simulated peak force 120 N");
     SQ_CHECK(res.frf.quantity == SQ_EMA_RECEPTANCE, "columns *_m are displacements");
@@ -144,7 +144,7 @@ int main(void)
      * signals, Fladung & Rost 1997); LSCF + the correction recover the true damping. */
     opt.exp_tau_s = 0.25;
     opt.block_s = 1.0;
-    SQ_CHECK_STATUS(sq_ema_frf_estimate(ctx, &rec, &opt, &res), SQ_OK, ctx);
+    SQ_CHECK_STATUS(sq_ema_frf_run(ctx, &rec, &opt, &res), SQ_OK, ctx);
     for (int j = 0; j < 2; j++)
         SQ_CHECK(frf_error(&res.frf, res.h1, j, 1.0 / opt.exp_tau_s) < 2e-3,
                  "exponential-window H1 = H(i w + 1/tau)");
@@ -198,7 +198,7 @@ int main(void)
 
     /* Output noise: H1 stays unbiased (Bendat & Piersol sec. 9.1.4), coherence drops. */
     simulate(&rec, 4, 0.02, 0);
-    SQ_CHECK_STATUS(sq_ema_frf_estimate(ctx, &rec, &opt, &res), SQ_OK, ctx);
+    SQ_CHECK_STATUS(sq_ema_frf_run(ctx, &rec, &opt, &res), SQ_OK, ctx);
     SQ_CHECK(frf_error(&res.frf, res.h1, 0, 0) < 0.03, "H1 with output noise within 3%");
     SQ_CHECK(res.coherence[k40] > 0.99, "coherence at resonance stays near 1");
     double cmin = 1;
@@ -210,7 +210,7 @@ int main(void)
 
     /* A double hit and a clipped impact are found and left out of the average. */
     simulate(&rec, 4, 0.0, 1);
-    SQ_CHECK_STATUS(sq_ema_frf_estimate(ctx, &rec, &opt, &res), SQ_OK, ctx);
+    SQ_CHECK_STATUS(sq_ema_frf_run(ctx, &rec, &opt, &res), SQ_OK, ctx);
     SQ_CHECK(res.nimpacts == 4 && res.impacts[1].double_hit && !res.impacts[0].double_hit,
              "double hit detected on impact 2 only");
     SQ_CHECK(res.nused == 3, "double hit not averaged");
@@ -218,7 +218,7 @@ int main(void)
     sq_ema_frf_result_free(&res);
     sq_ema_hammer_free(&rec);
     simulate(&rec, 4, 0.0, 2);
-    SQ_CHECK_STATUS(sq_ema_frf_estimate(ctx, &rec, &opt, &res), SQ_OK, ctx);
+    SQ_CHECK_STATUS(sq_ema_frf_run(ctx, &rec, &opt, &res), SQ_OK, ctx);
     SQ_CHECK(res.impacts[3].overload && !res.impacts[0].overload, "clipped impact flagged");
     SQ_CHECK(res.nused == 3, "overload not averaged");
     sq_ema_frf_result_free(&res);

@@ -46,25 +46,25 @@ int main(void)
                              {1060, 2, 0, 1, 0, NULL, NULL, NULL, 0},
                              {1990, -1, -1, 1, 0, NULL, NULL, NULL, 0}};
     sq_ema_mode_set an = {"analytic", 3, am}, te = {"test", 3, tm};
-    sq_ema_correlation c;
-    SQ_CHECK_STATUS(sq_ema_correlate(ctx, &an, &te, NULL, &c), SQ_OK, ctx);
+    sq_ema_correlate_result c;
+    SQ_CHECK_STATUS(sq_ema_correlate_run(ctx, &an, &te, NULL, &c), SQ_OK, ctx);
     SQ_CHECK(c.pairing == SQ_EMA_PAIR_FREQ, "no shapes: frequency pairing");
     SQ_CHECK(c.pairs[0].analysis == 1 && c.pairs[1].analysis == 1 && c.pairs[2].analysis == 2,
              "labels respected, doublet paired twice");
     SQ_CHECK_REL(c.pairs[0].deviation_pct, 100.0 * (1050.0 - 1010.0) / 1010.0, 1e-12,
                  "deviation 100 (f_a - f_t) / f_t");
     SQ_CHECK(!(c.pairs[0].doubt & SQ_EMA_DOUBT_DEVIATION), "3.96 % is within the default 10 %");
-    sq_ema_correlation_free(&c);
+    sq_ema_correlate_result_free(&c);
     /* --max-deviation 2: only the 3.96 % pair (1050 against 1010) is doubtful; 0.94 % and
      * 0.50 % are not. */
     sq_ema_correlate_options co;
     sq_ema_correlate_defaults(&co);
     co.max_deviation_pct = 2.0;
-    SQ_CHECK_STATUS(sq_ema_correlate(ctx, &an, &te, &co, &c), SQ_OK, ctx);
+    SQ_CHECK_STATUS(sq_ema_correlate_run(ctx, &an, &te, &co, &c), SQ_OK, ctx);
     SQ_CHECK((c.pairs[0].doubt & SQ_EMA_DOUBT_DEVIATION) && !(c.pairs[1].doubt & SQ_EMA_DOUBT_DEVIATION) &&
                  !(c.pairs[2].doubt & SQ_EMA_DOUBT_DEVIATION),
              "deviation above the limit flagged, below not");
-    sq_ema_correlation_free(&c);
+    sq_ema_correlate_result_free(&c);
 
     /* An in-plane analysis mode (FE "family": "in_plane_tangential") nearest to a test mode is
      * left out by default (the test measured out-of-plane motion) and kept on request. */
@@ -72,14 +72,14 @@ int main(void)
                              {1080, 1, 0, 1, 0, NULL, NULL, NULL, 0}};
     sq_ema_mode_ref t1[1] = {{1010, -1, -1, 1, 0, NULL, NULL, NULL, 0}};
     sq_ema_mode_set anip = {"fe", 2, ip}, te1 = {"test", 1, t1};
-    SQ_CHECK_STATUS(sq_ema_correlate(ctx, &anip, &te1, NULL, &c), SQ_OK, ctx);
+    SQ_CHECK_STATUS(sq_ema_correlate_run(ctx, &anip, &te1, NULL, &c), SQ_OK, ctx);
     SQ_CHECK(c.pairs[0].analysis == 1, "in-plane mode left out: 1080 Hz out-of-plane paired");
-    sq_ema_correlation_free(&c);
+    sq_ema_correlate_result_free(&c);
     co.max_deviation_pct = 10.0;
     co.in_plane = 1;
-    SQ_CHECK_STATUS(sq_ema_correlate(ctx, &anip, &te1, &co, &c), SQ_OK, ctx);
+    SQ_CHECK_STATUS(sq_ema_correlate_run(ctx, &anip, &te1, &co, &c), SQ_OK, ctx);
     SQ_CHECK(c.pairs[0].analysis == 0, "in_plane = 1: the nearer in-plane mode paired");
-    sq_ema_correlation_free(&c);
+    sq_ema_correlate_result_free(&c);
     co.in_plane = 0;
 
     /* Pairing by MAC: analysis shapes are the test shapes in another order, with frequencies
@@ -95,12 +95,12 @@ int main(void)
     /* Paired by shape, test mode t (100 (t + 1) Hz) takes analysis mode (t + 2) % 3: 360, 160,
      * 260 Hz, deviations +260, -20, -13.3 %: above the default 10 % (doubtful), below a 300 %
      * limit (clear). */
-    SQ_CHECK_STATUS(sq_ema_correlate(ctx, &an2, &te2, NULL, &c), SQ_OK, ctx);
+    SQ_CHECK_STATUS(sq_ema_correlate_run(ctx, &an2, &te2, NULL, &c), SQ_OK, ctx);
     for (int t = 0; t < 3; t++)
         SQ_CHECK(c.pairs[t].doubt == SQ_EMA_DOUBT_DEVIATION, "MAC 1 but 13..260 % off: doubtful");
-    sq_ema_correlation_free(&c);
+    sq_ema_correlate_result_free(&c);
     co.max_deviation_pct = 300.0;
-    SQ_CHECK_STATUS(sq_ema_correlate(ctx, &an2, &te2, &co, &c), SQ_OK, ctx);
+    SQ_CHECK_STATUS(sq_ema_correlate_run(ctx, &an2, &te2, &co, &c), SQ_OK, ctx);
     SQ_CHECK(c.pairing == SQ_EMA_PAIR_MAC && c.ncommon == 4, "MAC pairing on 4 common DOFs");
     for (int t = 0; t < 3; t++) {
         SQ_CHECK(c.pairs[t].analysis == (size_t)((t + 2) % 3), "paired by shape");
@@ -110,7 +110,7 @@ int main(void)
     /* MAC of orthogonal vectors 0: (1,1,1,1) . (1,-1,-1,1) = 0. */
     SQ_CHECK_ABS(c.mac[0 * 3 + 0], sq_mac(s[1], s[0], 4), 1e-15, "matrix entry = sq_mac");
     SQ_CHECK_ABS(sq_mac(s[0], s[2], 4), 0.0, 1e-15, "orthogonal shapes: MAC 0");
-    sq_ema_correlation_free(&c);
+    sq_ema_correlate_result_free(&c);
     /* MPC: a real vector 1, a circularly complex one 0 (Pappa 1993). */
     double mpc, mpd;
     double complex real_v[3] = {1, -2, 0.5}, circ[4] = {1, I, -1, -I};

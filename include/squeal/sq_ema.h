@@ -153,6 +153,11 @@ typedef struct {
 } sq_ema_frf_options;
 
 void sq_ema_frf_defaults(sq_ema_frf_options *opt);
+/* The [frf] keys (trigger, pretrigger_s, block_s, force_window_s, exp_tau_s, double_hit_s,
+ * double_hit_level, overload, overload_samples, force_range_n, fmax_hz, estimator = h1|h2),
+ * starting from sq_ema_frf_defaults; problems are recorded in cfg.  The section's `input`
+ * key (the recording) is the caller's to read. */
+void sq_ema_frf_config(sq_config *cfg, sq_ema_frf_options *opt);
 
 /* One impact's bookkeeping. */
 typedef struct {
@@ -164,6 +169,7 @@ typedef struct {
 } sq_ema_impact;
 
 typedef struct {
+    sq_ema_estimator estimator; /* the estimate in frf */
     sq_ema_frf frf;      /* H1 or H2 (per options), one channel per response */
     double complex *h1, *h2; /* both estimates, nch x nf */
     double *coherence;   /* nch x nf, ordinary coherence */
@@ -173,11 +179,18 @@ typedef struct {
     size_t block;        /* samples per block */
 } sq_ema_frf_result;
 
-/* Detect impacts, window, average the spectra (FFTW) and form H1, H2 and coherence.
- * No usable impact (all double hits or overloads, or none found): SQ_ERR_INPUT. */
-sq_status sq_ema_frf_estimate(sq_ctx *ctx, const sq_ema_hammer *rec,
-                              const sq_ema_frf_options *opt, sq_ema_frf_result *out);
-void sq_ema_frf_result_free(sq_ema_frf_result *res);
+/* Detect impacts, window, average the spectra (FFTW) and form H1, H2 and coherence, into
+ * a caller-owned result (zeroed first; opt NULL: the defaults).  No usable impact (all
+ * double hits or overloads, or none found): SQ_ERR_INPUT. */
+sq_status sq_ema_frf_run(sq_ctx *ctx, const sq_ema_hammer *rec, const sq_ema_frf_options *opt,
+                         sq_ema_frf_result *result);
+/* Frees the result's contents (NULL and a zeroed result are fine). */
+void sq_ema_frf_result_free(sq_ema_frf_result *result);
+/* Into dir (created when missing): frf.uff (dataset 58: FRF and coherence per response),
+ * frf.csv, impacts.csv and frf_magnitude.png, frf_phase.png, frf_coherence.png; the
+ * responses named as in rec. */
+sq_status sq_ema_frf_write(sq_ctx *ctx, const char *dir, const sq_ema_hammer *rec,
+                           const sq_ema_frf_result *result);
 
 /* ---------------------------------------------------------------- poles (LSCF) */
 
@@ -277,6 +290,50 @@ sq_status sq_ema_peak_pick(sq_ctx *ctx, const sq_ema_frf *frf, double threshold,
 sq_status sq_ema_circle_fit(sq_ctx *ctx, const sq_ema_frf *frf, size_t ch, double f_hz,
                             sq_ema_sdof *out);
 
+/* ---------------------------------------------------------------- the modal fit */
+
+/* The modal fit of a set of FRFs as one analysis (squeal ema): LSCF poles, automatic or
+ * manual selection, LSFD residues; or peak picking (with circle fits) for a quick look. */
+typedef enum { SQ_EMA_FIT_LSCF = 0, SQ_EMA_FIT_PEAK = 1, SQ_EMA_FIT_CIRCLE = 2 } sq_ema_fit_method;
+/* "lscf", "peak", "circle". */
+const char *sq_ema_fit_method_name(sq_ema_fit_method method);
+
+typedef struct {
+    sq_ema_fit_method method; /* (lscf) */
+    double fmin, fmax;        /* band fitted, Hz; 0: from the first / to the last line (0, 0) */
+    double exp_tau;           /* exponential-window time constant of the FRFs, s; < 0: the
+                                 file's (-1) */
+    double threshold;         /* peak picking: peaks above this fraction of the largest (0.01) */
+    sq_ema_lscf_options lscf; /* orders and stability criteria (sq_ema_lscf_defaults) */
+    const double *select_hz;  /* nselect > 0: manual selection of the poles nearest these
+                                 frequencies, Hz (caller-owned; NULL, 0: automatic) */
+    size_t nselect;
+} sq_ema_fit_options;
+
+void sq_ema_fit_defaults(sq_ema_fit_options *opt);
+/* The defaults; the fit has no config keys of its own yet (its input is a UFF file). */
+void sq_ema_fit_config(sq_config *cfg, sq_ema_fit_options *opt);
+
+typedef struct {
+    sq_ema_fit_method method;
+    int manual;               /* 1: poles selected by frequency */
+    sq_ema_frf frf;           /* the FRFs of the band fitted */
+    sq_ema_stab stab;         /* lscf: the diagram's poles and the selection */
+    sq_ema_modal modal;       /* lscf: the LSFD modes (one per selected pole) */
+    sq_ema_sdof *sdof;        /* peak / circle: the modes */
+    size_t nsdof;
+} sq_ema_fit_result;
+
+/* Fit the FRF (type 4) functions of uff into a caller-owned result (zeroed first; opt
+ * NULL: the defaults).  Free with sq_ema_fit_result_free whatever it returned. */
+sq_status sq_ema_fit_run(sq_ctx *ctx, const sq_uff_file *uff, const sq_ema_fit_options *opt,
+                         sq_ema_fit_result *result);
+/* Frees the result's contents (NULL and a zeroed result are fine) and zeroes it. */
+void sq_ema_fit_result_free(sq_ema_fit_result *result);
+/* Into dir (created when missing): modes.csv; for lscf also shapes.csv, poles.csv,
+ * stabilisation.png, synthesis.png and shapes.uff (dataset 55). */
+sq_status sq_ema_fit_write(sq_ctx *ctx, const char *dir, const sq_ema_fit_result *result);
+
 /* ---------------------------------------------------------------- correlation */
 
 /* A mode of an analysis or a test, as read from JSON (modes or ema) or CSV. */
@@ -319,6 +376,8 @@ typedef struct {
 } sq_ema_correlate_options;
 
 void sq_ema_correlate_defaults(sq_ema_correlate_options *opt);
+/* The defaults; correlation has no config keys of its own yet. */
+void sq_ema_correlate_config(sq_config *cfg, sq_ema_correlate_options *opt);
 
 typedef struct {
     size_t test, analysis; /* indices */
@@ -333,15 +392,23 @@ typedef struct {
     double *mac;           /* nanalysis x ntest MAC matrix (NULL when by frequency) */
     size_t ncommon;        /* common shape DOFs */
     sq_ema_pair *pairs;    /* one per test mode */
-} sq_ema_correlation;
+} sq_ema_correlate_result;
 
 /* Pair every test mode with one analysis mode (one-to-one): by MAC when both sets have
  * shapes with at least 3 common DOFs, else by the nearest frequency among modes of the
- * same nodal labels (when both have labels).  opt NULL: the defaults. */
-sq_status sq_ema_correlate(sq_ctx *ctx, const sq_ema_mode_set *analysis,
-                           const sq_ema_mode_set *test, const sq_ema_correlate_options *opt,
-                           sq_ema_correlation *out);
-void sq_ema_correlation_free(sq_ema_correlation *c);
+ * same nodal labels (when both have labels), into a caller-owned result (zeroed first).
+ * opt NULL: the defaults. */
+sq_status sq_ema_correlate_run(sq_ctx *ctx, const sq_ema_mode_set *analysis,
+                               const sq_ema_mode_set *test, const sq_ema_correlate_options *opt,
+                               sq_ema_correlate_result *result);
+/* Frees the result's contents (NULL and a zeroed result are fine) and zeroes it. */
+void sq_ema_correlate_result_free(sq_ema_correlate_result *result);
+/* The correlations of n analyses (result[a] of analysis[a]) with one test, into dir
+ * (created when missing): correlation.csv (a column group per analysis, named by its
+ * method) and, for those paired by MAC, mac_METHOD.csv and mac_METHOD.png. */
+sq_status sq_ema_correlate_write(sq_ctx *ctx, const char *dir, const sq_ema_mode_set *test,
+                                 const sq_ema_mode_set *analysis,
+                                 const sq_ema_correlate_result *result, size_t n);
 
 /* ---------------------------------------------------------------- plots */
 
@@ -356,7 +423,7 @@ sq_status sq_ema_plot_stab(sq_ctx *ctx, const char *path, const sq_ema_frf *frf,
 sq_status sq_ema_plot_synth(sq_ctx *ctx, const char *path, const sq_ema_frf *frf,
                             const sq_ema_modal *modal);
 /* MAC matrix heat map. */
-sq_status sq_ema_plot_mac(sq_ctx *ctx, const char *path, const sq_ema_correlation *c);
+sq_status sq_ema_plot_mac(sq_ctx *ctx, const char *path, const sq_ema_correlate_result *c);
 
 #ifdef __cplusplus
 }

@@ -178,7 +178,7 @@ sq_status sq_ema_modes_read(sq_ctx *ctx, const char *path, sq_ema_mode_set *out)
     return st;
 }
 
-void sq_ema_correlation_free(sq_ema_correlation *c)
+void sq_ema_correlate_result_free(sq_ema_correlate_result *c)
 {
     if (!c)
         return;
@@ -247,6 +247,12 @@ void sq_ema_correlate_defaults(sq_ema_correlate_options *opt)
     opt->in_plane = 0;
 }
 
+void sq_ema_correlate_config(sq_config *cfg, sq_ema_correlate_options *opt)
+{
+    (void)cfg;
+    sq_ema_correlate_defaults(opt);
+}
+
 static int any_in_plane(const sq_ema_mode_set *s)
 {
     for (size_t i = 0; i < s->n; i++)
@@ -255,9 +261,9 @@ static int any_in_plane(const sq_ema_mode_set *s)
     return 0;
 }
 
-sq_status sq_ema_correlate(sq_ctx *ctx, const sq_ema_mode_set *analysis,
-                           const sq_ema_mode_set *test, const sq_ema_correlate_options *opt,
-                           sq_ema_correlation *out)
+sq_status sq_ema_correlate_run(sq_ctx *ctx, const sq_ema_mode_set *analysis,
+                               const sq_ema_mode_set *test, const sq_ema_correlate_options *opt,
+                               sq_ema_correlate_result *out)
 {
     sq_ema_correlate_options def;
     if (!opt) {
@@ -294,7 +300,7 @@ sq_status sq_ema_correlate(sq_ctx *ctx, const sq_ema_mode_set *analysis,
     if (!out->pairs || !cs || !used) {
         free(cs);
         free(used);
-        sq_ema_correlation_free(out);
+        sq_ema_correlate_result_free(out);
         return SQ_ERR_NOMEM;
     }
     size_t nc = 0;

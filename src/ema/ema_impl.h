@@ -7,7 +7,6 @@
 
 #include "squeal/sq_ema.h"
 
-
 /* (j omega)^p, the factor from receptance to the data's quantity (p = sq_ema_quantity). */
 static inline double complex ema_jw_pow(double omega, int p)
 {
@@ -21,5 +20,18 @@ static inline double complex ema_jw_pow(double omega, int p)
 int ema_cmp_double(const void *a, const void *b);
 /* Median of n values (sorts a copy in place of v). */
 double ema_median(double *v, size_t n);
+
+
+/* ---- the write functions' pieces (ema_files.c) ---- */
+/* dir/name after creating dir; NULL when either fails. */
+char *ema_out_path(sq_ctx *ctx, const char *dir, const char *name);
+/* a sep b in a new string (sq_malloc), NULL when out of memory. */
+char *ema_join(sq_ctx *ctx, const char *a, const char *sep, const char *b);
+/* dir/name as CSV (sq_csv_write); SQ_ERR_IO when the path cannot be made. */
+sq_status ema_write_table(sq_ctx *ctx, const char *dir, const char *name, size_t rows,
+                          size_t cols, const char *const *head, const double *data,
+                          const char *comment);
+/* Frees names[0 .. n) and the array (NULL fine). */
+void ema_free_names(char **names, size_t n);
 
 #endif

@@ -172,7 +172,7 @@ sq_status sq_ema_plot_synth(sq_ctx *ctx, const char *path, const sq_ema_frf *frf
     return st;
 }
 
-sq_status sq_ema_plot_mac(sq_ctx *ctx, const char *path, const sq_ema_correlation *c)
+sq_status sq_ema_plot_mac(sq_ctx *ctx, const char *path, const sq_ema_correlate_result *c)
 {
     if (!c->mac)
         return sq_error(ctx, SQ_ERR_INPUT, "no MAC matrix: the modes were paired by frequency");

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core_shared.h"
 #include "ema_impl.h"
 
 void sq_ema_frf_defaults(sq_ema_frf_options *opt)
@@ -86,10 +87,16 @@ static size_t find_hits(const sq_ema_hammer *rec, const sq_ema_frf_options *opt,
     return nh;
 }
 
-sq_status sq_ema_frf_estimate(sq_ctx *ctx, const sq_ema_hammer *rec,
-                              const sq_ema_frf_options *opt, sq_ema_frf_result *out)
+sq_status sq_ema_frf_run(sq_ctx *ctx, const sq_ema_hammer *rec, const sq_ema_frf_options *opt,
+                         sq_ema_frf_result *out)
 {
     memset(out, 0, sizeof *out);
+    sq_ema_frf_options defaults;
+    if (!opt) {
+        sq_ema_frf_defaults(&defaults);
+        opt = &defaults;
+    }
+    out->estimator = opt->estimator;
     size_t n = rec->n, nr = rec->nresp;
     size_t *hit = sq_calloc(ctx, n, sizeof *hit);
     if (!hit)
@@ -129,9 +136,11 @@ sq_status sq_ema_frf_estimate(sq_ctx *ctx, const sq_ema_hammer *rec,
     fftw_plan pf = NULL, pr = NULL;
     if (!st) {
         int len = (int)N;
+        sq_fftw_planner_lock();
         pf = fftw_plan_dft_r2c_1d(len, xf, F, FFTW_ESTIMATE);
         pr = fftw_plan_many_dft_r2c(1, &len, (int)nr, xr, NULL, 1, len, Y, NULL, 1, (int)nf,
                                     FFTW_ESTIMATE);
+        sq_fftw_planner_unlock();
         if (!pf || !pr)
             st = sq_error(ctx, SQ_ERR_LIBRARY, "FFTW could not plan a transform of %zu points", N);
     }
@@ -239,10 +248,12 @@ sq_status sq_ema_frf_estimate(sq_ctx *ctx, const sq_ema_hammer *rec,
         out->frf.quantity = quantity_of(rec->resp_names[0]);
         out->frf.exp_tau = opt->exp_tau_s;
     }
+    sq_fftw_planner_lock();
     if (pf)
         fftw_destroy_plan(pf);
     if (pr)
         fftw_destroy_plan(pr);
+    sq_fftw_planner_unlock();
     fftw_free(xf);
     fftw_free(xr);
     fftw_free(F);

@@ -14,14 +14,9 @@
 
 void sq_ema_lscf_defaults(sq_ema_lscf_options *opt)
 {
-    opt->order_min = 2;
-    opt->order_max = 40;
-    opt->order_step = 2;
-    opt->tol_freq = 0.01;
-    opt->tol_damp = 0.05;
-    opt->tol_mac = 0.98;
-    opt->zeta_max = 0.2;
-    opt->min_fraction = 0.3;
+    *opt = (sq_ema_lscf_options){.order_min = 2, .order_max = 40, .order_step = 2,
+                                 .tol_freq = 0.01, .tol_damp = 0.05, .tol_mac = 0.98,
+                                 .zeta_max = 0.2, .min_fraction = 0.3};
 }
 
 void sq_ema_stab_free(sq_ema_stab *stab)

@@ -81,8 +81,8 @@ sq_status sq_ema_select_auto(sq_ctx *ctx, const sq_ema_lscf_options *opt, sq_ema
     if (!st && stab->nsel == 0)
         st = sq_error(ctx, SQ_ERR_NOCONV, "automatic pole selection found no pole stable in "
                       "frequency, damping and vector at >= %zu of the %d model orders; raise "
-                      "--order-max, widen the band, or select poles by frequency", need,
-                      stab->norders);
+                      "the highest model order (order_max), widen the band, or select poles by "
+                      "frequency", need, stab->norders);
     return st;
 }
 
@@ -118,7 +118,7 @@ sq_status sq_ema_select_manual(sq_ctx *ctx, sq_ema_stab *stab, const double *fre
                 best = p;
         }
         if (!best)
-            return sq_error(ctx, SQ_ERR_INPUT, "--select %g Hz: no physical pole within 5%% of it "
+            return sq_error(ctx, SQ_ERR_INPUT, "selected frequency %g Hz: no physical pole within 5%% of it "
                             "at any model order", f);
         sq_status st = add_sel(ctx, stab, best);
         if (st)

@@ -1,0 +1,98 @@
+/* fit_write.c: the files of a modal fit: modes.csv; for LSCF also shapes.csv, poles.csv,
+ * stabilisation.png, synthesis.png and shapes.uff (dataset 55). */
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ema_impl.h"
+
+static sq_status write_modes(sq_ctx *ctx, const char *dir, const sq_ema_fit_result *r)
+{
+    const int sdof = r->method != SQ_EMA_FIT_LSCF;
+    size_t nm = sdof ? r->nsdof : r->modal.nmodes;
+    static const char *const mh[] = {"mode", "frequency_hz", "damping_ratio", "mpc", "mpd_deg"};
+    double *d = sq_calloc(ctx, nm * 5 + 1, sizeof *d);
+    if (!d)
+        return SQ_ERR_NOMEM;
+    for (size_t m = 0; m < nm; m++) {
+        double row[5] = {(double)m + 1, sdof ? r->sdof[m].freq_hz : r->modal.modes[m].freq_hz,
+                         sdof ? r->sdof[m].zeta : r->modal.modes[m].zeta,
+                         sdof ? NAN : r->modal.modes[m].mpc,
+                         sdof ? NAN : r->modal.modes[m].mpd_deg};
+        memcpy(d + 5 * m, row, sizeof row);
+    }
+    char comment[200];
+    snprintf(comment, sizeof comment, "squeal ema (%s): damping_ratio = -Re(s)/|s|%s",
+             sq_ema_fit_method_name(r->method),
+             r->frf.exp_tau > 0 ? ", corrected for the exponential window" : "");
+    sq_status st = ema_write_table(ctx, dir, "modes.csv", nm, 5, mh, d, comment);
+    free(d);
+    return st;
+}
+
+static sq_status write_shapes(sq_ctx *ctx, const char *dir, const sq_ema_fit_result *r)
+{
+    size_t nm = r->modal.nmodes, nch = r->frf.nch;
+    static const char *const sh[] = {"mode", "node", "direction", "real", "imag"};
+    double *d = sq_calloc(ctx, nm * nch * 5 + 1, sizeof *d);
+    if (!d)
+        return SQ_ERR_NOMEM;
+    for (size_t m = 0; m < nm; m++)
+        for (size_t c = 0; c < nch; c++) {
+            double row[5] = {(double)m + 1, r->frf.dof_node[c], r->frf.dof_dir[c],
+                             creal(r->modal.modes[m].shape[c]), cimag(r->modal.modes[m].shape[c])};
+            memcpy(d + 5 * (m * nch + c), row, sizeof row);
+        }
+    sq_status st = ema_write_table(ctx, dir, "shapes.csv", nm * nch, 5, sh, d,
+                                   "mode shapes, largest component 1");
+    free(d);
+    return st;
+}
+
+static sq_status write_poles(sq_ctx *ctx, const char *dir, const sq_ema_stab *stab)
+{
+    static const char *const ph[] = {"order", "frequency_hz", "damping_ratio",
+                                     "stable_frequency", "stable_damping", "stable_vector"};
+    size_t np = stab->npoles;
+    double *d = sq_calloc(ctx, np * 6 + 1, sizeof *d);
+    if (!d)
+        return SQ_ERR_NOMEM;
+    for (size_t i = 0; i < np; i++) {
+        const sq_ema_pole *p = &stab->poles[i];
+        double row[6] = {p->order, p->freq_hz, p->zeta, (p->flags & SQ_EMA_STAB_FREQ) != 0,
+                         (p->flags & SQ_EMA_STAB_DAMP) != 0, (p->flags & SQ_EMA_STAB_VEC) != 0};
+        memcpy(d + 6 * i, row, sizeof row);
+    }
+    sq_status st = ema_write_table(ctx, dir, "poles.csv", np, 6, ph, d,
+                                   "LSCF poles of the stabilisation diagram");
+    free(d);
+    return st;
+}
+
+sq_status sq_ema_fit_write(sq_ctx *ctx, const char *dir, const sq_ema_fit_result *r)
+{
+    sq_status st = write_modes(ctx, dir, r);
+    if (st || r->method != SQ_EMA_FIT_LSCF)
+        return st;
+    st = write_shapes(ctx, dir, r);
+    if (!st)
+        st = write_poles(ctx, dir, &r->stab);
+    char *path = st ? NULL : ema_out_path(ctx, dir, "stabilisation.png");
+    if (!st)
+        st = path ? sq_ema_plot_stab(ctx, path, &r->frf, &r->stab) : SQ_ERR_IO;
+    free(path);
+    path = st ? NULL : ema_out_path(ctx, dir, "synthesis.png");
+    if (!st)
+        st = path ? sq_ema_plot_synth(ctx, path, &r->frf, &r->modal) : SQ_ERR_IO;
+    free(path);
+    sq_uff_file shapes;
+    if (!st && !(st = sq_ema_modal_to_uff(ctx, &r->frf, &r->modal, &shapes))) {
+        path = ema_out_path(ctx, dir, "shapes.uff");
+        st = path ? sq_uff_write(ctx, path, &shapes, 0) : SQ_ERR_IO;
+        free(path);
+        sq_uff_file_free(&shapes);
+    }
+    return st;
+}
