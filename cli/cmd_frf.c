@@ -33,7 +33,7 @@ static int run(sq_cli *cli)
     sq_ema_frf_config(cli->cfg, &opt);
     if ((code = sq_cli_finish_config(cli)))
         return code;
-    char *in = (!csv && input[0] != '/') ? sq_path_join(sq_config_dir(cli->cfg), input) : strdup(input);
+    char *in = (!csv && input[0] != '/') ? sq_path_join(sq_config_dir(cli->cfg), input) : sq_strdup(input);
     if (!in)
         return sq_cli_fail(cli, SQ_ERR_NOMEM);
     sq_ema_hammer rec;

@@ -79,7 +79,7 @@ static sq_status read_json(sq_ctx *ctx, const char *path, const char *text, sq_e
         st = sq_error(ctx, SQ_ERR_INPUT, "%s: needs a non-empty array \"modes\"", path);
         goto done;
     }
-    out->method = sq_strdup(cJSON_IsString(method) ? method->valuestring : "test");
+    out->method = ema_strdup(ctx, cJSON_IsString(method) ? method->valuestring : "test");
     out->modes = sq_calloc(ctx, (size_t)n, sizeof *out->modes);
     if (!out->method || !out->modes) {
         st = SQ_ERR_NOMEM;
@@ -125,7 +125,7 @@ static sq_status read_csv(sq_ctx *ctx, const char *path, sq_ema_mode_set *out)
                       path);
         goto done;
     }
-    out->method = sq_strdup("test");
+    out->method = ema_strdup(ctx, "test");
     out->modes = sq_calloc(ctx, csv.nrows, sizeof *out->modes);
     if (!out->method || !out->modes) {
         st = SQ_ERR_NOMEM;
@@ -162,7 +162,7 @@ sq_status sq_ema_modes_read(sq_ctx *ctx, const char *path, sq_ema_mode_set *out)
         fseek(f, 0, SEEK_END);
         long n = ftell(f);
         fseek(f, 0, SEEK_SET);
-        char *text = n >= 0 ? malloc((size_t)n + 1) : NULL;
+        char *text = n >= 0 ? sq_malloc(ctx, (size_t)n + 1, 1) : NULL;
         if (!text) {
             fclose(f);
             return sq_error(ctx, SQ_ERR_NOMEM, "%s: out of memory", path);

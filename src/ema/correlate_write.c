@@ -15,8 +15,8 @@ static sq_status write_table(sq_ctx *ctx, const char *dir, const sq_ema_mode_set
     char **hdr = sq_calloc(ctx, ncol, sizeof *hdr);
     sq_status st = (!d || !hdr) ? SQ_ERR_NOMEM : SQ_OK;
     if (!st) {
-        hdr[0] = ema_join(ctx, "test_mode", "", "");
-        hdr[1] = ema_join(ctx, "test_frequency_hz", "", "");
+        hdr[0] = ema_strdup(ctx, "test_mode");
+        hdr[1] = ema_strdup(ctx, "test_frequency_hz");
     }
     static const char *const part[] = {"frequency_hz", "deviation_percent", "mac", "doubt"};
     for (size_t a = 0; !st && a < na; a++)

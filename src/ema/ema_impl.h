@@ -27,6 +27,11 @@ double ema_median(double *v, size_t n);
 char *ema_out_path(sq_ctx *ctx, const char *dir, const char *name);
 /* a sep b in a new string (sq_malloc), NULL when out of memory. */
 char *ema_join(sq_ctx *ctx, const char *a, const char *sep, const char *b);
+/* A copy of s through the context's allocator. */
+static inline char *ema_strdup(sq_ctx *ctx, const char *s)
+{
+    return ema_join(ctx, s, "", "");
+}
 /* dir/name as CSV (sq_csv_write); SQ_ERR_IO when the path cannot be made. */
 sq_status ema_write_table(sq_ctx *ctx, const char *dir, const char *name, size_t rows,
                           size_t cols, const char *const *head, const double *data,

@@ -8,15 +8,6 @@
 #include "squeal/sq_plot.h"
 #include "ema_impl.h"
 
-static char *suffixed(const char *prefix, const char *suffix)
-{
-    size_t n = strlen(prefix) + strlen(suffix) + 1;
-    char *p = malloc(n);
-    if (p)
-        snprintf(p, n, "%s%s", prefix, suffix);
-    return p;
-}
-
 /* Channel labels "resp 1:+3 / ref 2:+3". */
 static void channel_label(const sq_ema_frf *frf, size_t c, char *buf, size_t size)
 {
@@ -54,7 +45,7 @@ sq_status sq_ema_plot_frf(sq_ctx *ctx, const char *prefix, const sq_ema_frf *frf
                            "frequency (Hz)",
                            plot == 0 ? ylabel : plot == 1 ? "phase (deg)" : "coherence (-)", 0,
                            plot == 0, 0, 0};
-        char *path = suffixed(prefix, names[plot]);
+        char *path = ema_join(ctx, prefix, "", names[plot]);
         st = path ? sq_plot_xy(ctx, path, &ax, s, shown) : SQ_ERR_NOMEM;
         free(path);
     }

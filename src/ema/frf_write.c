@@ -34,9 +34,11 @@ static sq_status uff_functions(sq_ctx *ctx, const sq_ema_hammer *rec, const sq_e
                                sq_uff_file *u)
 {
     size_t nc = r->frf.nch, nf = r->frf.nf;
-    u->nfunctions = 2 * nc;
     u->functions = sq_calloc(ctx, 2 * nc, sizeof *u->functions);
-    sq_status st = u->functions ? SQ_OK : SQ_ERR_NOMEM;
+    if (!u->functions)
+        return SQ_ERR_NOMEM;
+    u->nfunctions = 2 * nc;
+    sq_status st = SQ_OK;
     for (size_t c = 0; !st && c < nc; c++)
         for (int coh = 0; coh < 2; coh++) {
             sq_uff_function *fn = &u->functions[2 * c + (size_t)coh];
@@ -59,7 +61,7 @@ static sq_status write_frf_csv(sq_ctx *ctx, const char *dir, const sq_ema_hammer
     char **hdr = sq_calloc(ctx, ncol, sizeof *hdr);
     sq_status st = (!d || !hdr) ? SQ_ERR_NOMEM : SQ_OK;
     static const char *const part[] = {"per_n_re", "per_n_im", "per_n_mag", "phase_deg", "coherence"};
-    if (!st && !(hdr[0] = ema_join(ctx, "frequency_hz", "", "")))
+    if (!st && !(hdr[0] = ema_strdup(ctx, "frequency_hz")))
         st = SQ_ERR_NOMEM;
     for (size_t c = 0; !st && c < nc; c++)
         for (int j = 0; !st && j < 5; j++)

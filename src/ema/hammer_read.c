@@ -76,7 +76,7 @@ sq_status sq_ema_hammer_read(sq_ctx *ctx, const char *path, sq_ema_hammer *out)
     for (size_t j = 0; j < nc; j++) {
         if ((int)j == ct || (int)j == cf)
             continue;
-        out->resp_names[c] = sq_strdup(csv.header[j]);
+        out->resp_names[c] = ema_strdup(ctx, csv.header[j]);
         if (!out->resp_names[c]) {
             st = sq_error(ctx, SQ_ERR_NOMEM, "out of memory");
             goto done;

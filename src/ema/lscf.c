@@ -89,8 +89,8 @@ static sq_status lscf_solve(sq_ctx *ctx, const lscf_lags *L, int m, double *alph
 {
     int p = m + 1, n = L->n;
     size_t nl = 2 * (size_t)n + 1, pp = (size_t)p * (size_t)p;
-    double *R = malloc(pp * sizeof *R), *M = calloc(pp, sizeof *M);
-    double *S = malloc(pp * sizeof *S), *X = malloc(pp * sizeof *X);
+    double *R = sq_malloc(ctx, pp, sizeof *R), *M = sq_calloc(ctx, pp, sizeof *M);
+    double *S = sq_malloc(ctx, pp, sizeof *S), *X = sq_malloc(ctx, pp, sizeof *X);
     sq_status st = SQ_OK;
     if (!R || !M || !S || !X) {
         st = sq_error(ctx, SQ_ERR_NOMEM, "out of memory");
@@ -122,8 +122,8 @@ static sq_status lscf_solve(sq_ctx *ctx, const lscf_lags *L, int m, double *alph
             }
     }
     /* alpha_m = 1: M[0:m,0:m] a = -M[0:m,m]. */
-    double *A = malloc((size_t)m * (size_t)m * sizeof *A);
-    lapack_int *ipiv = malloc((size_t)m * sizeof *ipiv);
+    double *A = sq_malloc(ctx, (size_t)m * (size_t)m, sizeof *A);
+    lapack_int *ipiv = sq_malloc(ctx, (size_t)m, sizeof *ipiv);
     if (!A || !ipiv) {
         free(A);
         free(ipiv);
@@ -168,8 +168,8 @@ done:
 /* Roots of sum alpha_r z^r (alpha_m = 1) as eigenvalues of the companion matrix. */
 static sq_status poly_roots(sq_ctx *ctx, const double *alpha, int m, double complex *z)
 {
-    double *C = calloc((size_t)m * (size_t)m, sizeof *C);
-    double *wr = malloc((size_t)m * sizeof *wr), *wi = malloc((size_t)m * sizeof *wi);
+    double *C = sq_calloc(ctx, (size_t)m * (size_t)m, sizeof *C);
+    double *wr = sq_malloc(ctx, (size_t)m, sizeof *wr), *wi = sq_malloc(ctx, (size_t)m, sizeof *wi);
     sq_status st = SQ_OK;
     if (!C || !wr || !wi) {
         st = sq_error(ctx, SQ_ERR_NOMEM, "out of memory");
@@ -209,9 +209,9 @@ sq_status sq_ema_lscf(sq_ctx *ctx, const sq_ema_frf *frf, const sq_ema_lscf_opti
     double fhi = frf->freq[frf->nf - 1], flo = frf->freq[0];
     double dt = 1.0 / (2.0 * fhi);
     lscf_lags L = {0};
-    double *alpha = malloc(((size_t)nmax + 1) * sizeof *alpha);
-    double *beta = malloc(((size_t)nmax + 1) * frf->nch * sizeof *beta);
-    double complex *z = malloc(((size_t)nmax + 1) * sizeof *z);
+    double *alpha = sq_malloc(ctx, (size_t)nmax + 1, sizeof *alpha);
+    double *beta = sq_malloc(ctx, ((size_t)nmax + 1) * frf->nch, sizeof *beta);
+    double complex *z = sq_malloc(ctx, (size_t)nmax + 1, sizeof *z);
     size_t cap = 0, nc = 0, prev0 = 0, prev1 = 0;
     cand *cs = NULL;
     sq_status st = (!alpha || !beta || !z) ? sq_error(ctx, SQ_ERR_NOMEM, "out of memory")
@@ -231,7 +231,7 @@ sq_status sq_ema_lscf(sq_ctx *ctx, const sq_ema_frf *frf, const sq_ema_lscf_opti
                 continue;
             if (nc == cap) {
                 cap = cap ? 2 * cap : 64;
-                cand *g = realloc(cs, cap * sizeof *g);
+                cand *g = sq_realloc(ctx, cs, cap, sizeof *g);
                 if (!g) {
                     st = sq_error(ctx, SQ_ERR_NOMEM, "out of memory");
                     break;
@@ -239,7 +239,7 @@ sq_status sq_ema_lscf(sq_ctx *ctx, const sq_ema_frf *frf, const sq_ema_lscf_opti
                 cs = g;
             }
             cand *c = &cs[nc];
-            c->vec = malloc(frf->nch * sizeof *c->vec);
+            c->vec = sq_malloc(ctx, frf->nch, sizeof *c->vec);
             if (!c->vec) {
                 st = sq_error(ctx, SQ_ERR_NOMEM, "out of memory");
                 break;

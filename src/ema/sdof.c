@@ -47,7 +47,7 @@ sq_status sq_ema_peak_pick(sq_ctx *ctx, const sq_ema_frf *frf, double threshold,
         double y0 = s[k - 1], y1 = s[k], y2 = s[k + 1], den = y0 - 2 * y1 + y2;
         double d = den != 0 ? 0.5 * (y0 - y2) / den : 0;
         double fp = frf->freq[k] + d * (frf->freq[k + 1] - frf->freq[k - 1]) / 2;
-        sq_ema_sdof *g = realloc(res, (cnt + 1) * sizeof *g);
+        sq_ema_sdof *g = sq_realloc(ctx, res, cnt + 1, sizeof *g);
         if (!g) {
             free(res);
             free(s);
@@ -101,8 +101,8 @@ sq_status sq_ema_circle_fit(sq_ctx *ctx, const sq_ema_frf *frf, size_t ch, doubl
     while (hi + 1 < nf && (cabs(y[hi + 1]) > best / sqrt(2.0) || hi - kp < 3))
         hi++;
     size_t np = hi - lo + 1;
-    double *A = malloc(np * 3 * sizeof *A), *b = malloc(np * sizeof *b);
-    double *th = malloc(np * sizeof *th), *rate = malloc(np * sizeof *rate);
+    double *A = sq_malloc(ctx, np * 3, sizeof *A), *b = sq_malloc(ctx, np, sizeof *b);
+    double *th = sq_malloc(ctx, np, sizeof *th), *rate = sq_malloc(ctx, np, sizeof *rate);
     if (!A || !b || !th || !rate) {
         st = sq_error(ctx, SQ_ERR_NOMEM, "out of memory");
         goto done;

@@ -15,7 +15,7 @@ static int cmp_pole_freq(const void *a, const void *b)
 
 static sq_status add_sel(sq_ctx *ctx, sq_ema_stab *stab, const sq_ema_pole *p)
 {
-    sq_ema_pole *g = realloc(stab->sel, (stab->nsel + 1) * sizeof *g);
+    sq_ema_pole *g = sq_realloc(ctx, stab->sel, stab->nsel + 1, sizeof *g);
     if (!g)
         return sq_error(ctx, SQ_ERR_NOMEM, "out of memory");
     stab->sel = g;

@@ -294,7 +294,7 @@ sq_status uff_read58(uff_scan *s, sq_uff_file *f, const char *header)
         goto fail;
     if ((st = uff_expect_delim(s)))
         goto fail;
-    sq_uff_function *grown = realloc(f->functions, (f->nfunctions + 1) * sizeof *grown);
+    sq_uff_function *grown = sq_realloc(s->ctx, f->functions, f->nfunctions + 1, sizeof *grown);
     if (!grown) {
         st = sq_error(s->ctx, SQ_ERR_NOMEM, "out of memory");
         goto fail;
@@ -339,7 +339,7 @@ sq_status uff_read_nodes(uff_scan *s, sq_uff_file *f, int dataset)
             if (uff_numbers(s->cur, node.xyz, 3) != 3)
                 return uff_fail(s, "node %d: expected 3 coordinates", node.label);
         }
-        sq_uff_node *grown = realloc(f->nodes, (f->nnodes + 1) * sizeof *grown);
+        sq_uff_node *grown = sq_realloc(s->ctx, f->nodes, f->nnodes + 1, sizeof *grown);
         if (!grown)
             return sq_error(s->ctx, SQ_ERR_NOMEM, "out of memory");
         f->nodes = grown;
@@ -384,12 +384,12 @@ sq_status sq_uff_read(sq_ctx *ctx, const char *path, sq_uff_file *out)
         return sq_error(ctx, SQ_ERR_INPUT, "%s: cannot open: %s", path, strerror(errno));
     uff_scan s = {.path = path, .ctx = ctx};
     size_t cap = 1 << 16;
-    s.buf = malloc(cap);
+    s.buf = sq_malloc(ctx, cap, 1);
     size_t got;
     while (s.buf && (got = fread(s.buf + s.size, 1, cap - s.size, fp)) > 0) {
         s.size += got;
         if (s.size == cap) {
-            char *grown = realloc(s.buf, cap * 2);
+            char *grown = sq_realloc(ctx, s.buf, cap * 2, 1);
             if (!grown) {
                 free(s.buf);
                 s.buf = NULL;

@@ -70,8 +70,8 @@ sq_status uff_read55(uff_scan *s, sq_uff_file *f)
             break;
         if (sh.nnodes == cap) {
             cap = cap ? 2 * cap : 16;
-            int *gn = realloc(sh.nodes, cap * sizeof *gn);
-            double complex *gv = gn ? realloc(sh.value, cap * 3 * sizeof *gv) : NULL;
+            int *gn = sq_realloc(s->ctx, sh.nodes, cap, sizeof *gn);
+            double complex *gv = gn ? sq_realloc(s->ctx, sh.value, cap * 3, sizeof *gv) : NULL;
             if (gn)
                 sh.nodes = gn;
             if (!gv) {
@@ -86,7 +86,7 @@ sq_status uff_read55(uff_scan *s, sq_uff_file *f)
                 c < ndv ? (cplx ? vals[2 * c] + I * vals[2 * c + 1] : vals[c]) : 0;
         sh.nnodes++;
     }
-    sq_uff_shape *grown = st ? NULL : realloc(f->shapes, (f->nshapes + 1) * sizeof *grown);
+    sq_uff_shape *grown = st ? NULL : sq_realloc(s->ctx, f->shapes, f->nshapes + 1, sizeof *grown);
     if (!grown) {
         free(sh.nodes);
         free(sh.value);

@@ -1,0 +1,174 @@
+/* test_ema_alloc.c: every error path of the ema module frees what it allocated: each
+ * allocation in turn is made to fail (CSparse Tcov style) over reading a hammer recording
+ * (a two-mode system's response to three impacts, written by the test), estimating its
+ * FRFs, reading them back from UFF 58, the
+ * modal fit (LSCF with automatic and manual selection and LSFD, peak picking, circle fits),
+ * reading mode sets (JSON, CSV) and correlating them; only success or SQ_ERR_NOMEM may come
+ * back.  ctest also runs it under valgrind. */
+#define _POSIX_C_SOURCE 200809L
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "sq_test.h"
+#include "ema_test_data.h"
+#include "squeal/sq_core.h"
+#include "squeal/sq_ema.h"
+
+typedef enum {
+    STAGE_HAMMER,
+    STAGE_FRF,
+    STAGE_UFF_READ,
+    STAGE_FIT_AUTO,
+    STAGE_FIT_MANUAL,
+    STAGE_FIT_PEAK,
+    STAGE_FIT_CIRCLE,
+    STAGE_MODES,
+    STAGE_CORRELATE,
+    NSTAGE
+} stage;
+
+static const char *const stage_name[NSTAGE] = {
+    "hammer read", "frf", "uff read", "fit lscf (automatic)",
+    "fit lscf (manual)", "fit peak", "fit circle", "modes read", "correlate"};
+
+/* What the stages read: made once, outside the failing allocator. */
+static struct {
+    char csv[512], uff[128], analysis[128], test[128];
+    sq_ema_hammer rec;
+    sq_ema_frf_result frf;
+    sq_uff_file file;
+    sq_ema_mode_set an, te;
+} in;
+
+static sq_status fit(sq_ctx *ctx, sq_ema_fit_method method, int manual)
+{
+    static const double select_hz[] = {40, 95};
+    sq_ema_fit_options opt;
+    sq_ema_fit_defaults(&opt);
+    opt.method = method;
+    opt.fmin = 10;
+    opt.fmax = 200;
+    opt.lscf.order_max = 16;
+    if (manual) {
+        opt.select_hz = select_hz;
+        opt.nselect = 2;
+    }
+    sq_ema_fit_result r;
+    sq_status s = sq_ema_fit_run(ctx, &in.file, &opt, &r);
+    if (s == SQ_OK && (method == SQ_EMA_FIT_LSCF ? r.modal.nmodes : r.nsdof) != 2)
+        s = sq_error(ctx, SQ_ERR_INTERNAL, "%zu modes, want the system's two",
+                     method == SQ_EMA_FIT_LSCF ? r.modal.nmodes : r.nsdof);
+    sq_ema_fit_result_free(&r);
+    return s;
+}
+
+static sq_status run(sq_ctx *ctx, stage what)
+{
+    sq_status s = SQ_OK;
+    switch (what) {
+    case STAGE_HAMMER: {
+        sq_ema_hammer rec;
+        s = sq_ema_hammer_read(ctx, in.csv, &rec);
+        if (s == SQ_OK)
+            sq_ema_hammer_free(&rec);
+        break;
+    }
+    case STAGE_FRF: {
+        sq_ema_frf_result r;
+        s = sq_ema_frf_run(ctx, &in.rec, NULL, &r);
+        sq_ema_frf_result_free(&r);
+        break;
+    }
+    case STAGE_UFF_READ: {
+        sq_uff_file u;
+        s = sq_uff_read(ctx, in.uff, &u);
+        sq_uff_file_free(&u);
+        break;
+    }
+    case STAGE_FIT_AUTO:
+    case STAGE_FIT_MANUAL:
+        s = fit(ctx, SQ_EMA_FIT_LSCF, what == STAGE_FIT_MANUAL);
+        break;
+    case STAGE_FIT_PEAK:
+        s = fit(ctx, SQ_EMA_FIT_PEAK, 0);
+        break;
+    case STAGE_FIT_CIRCLE:
+        s = fit(ctx, SQ_EMA_FIT_CIRCLE, 0);
+        break;
+    case STAGE_MODES: {
+        sq_ema_mode_set a, t;
+        s = sq_ema_modes_read(ctx, in.analysis, &a);
+        sq_ema_mode_set_free(&a);
+        if (s == SQ_OK)
+            s = sq_ema_modes_read(ctx, in.test, &t);
+        sq_ema_mode_set_free(&t);
+        break;
+    }
+    case STAGE_CORRELATE: {
+        sq_ema_correlate_result c;
+        s = sq_ema_correlate_run(ctx, &in.an, &in.an, NULL, &c); /* by MAC */
+        sq_ema_correlate_result_free(&c);
+        if (s == SQ_OK)
+            s = sq_ema_correlate_run(ctx, &in.an, &in.te, NULL, &c); /* by frequency */
+        sq_ema_correlate_result_free(&c);
+        break;
+    }
+    case NSTAGE:
+        break;
+    }
+    return s;
+}
+
+int main(void)
+{
+    char dir[64] = "/tmp/sq_ema_alloc_XXXXXX";
+    if (!mkdtemp(dir))
+        return 1;
+    snprintf(in.csv, sizeof in.csv, "%s/hammer.csv", dir);
+    ema_test_write_recording(in.csv);
+    snprintf(in.uff, sizeof in.uff, "%s/frf.uff", dir);
+    snprintf(in.analysis, sizeof in.analysis, "%s/analysis.json", dir);
+    snprintf(in.test, sizeof in.test, "%s/test.csv", dir);
+    ema_test_write_text(in.analysis, ema_test_analysis_json);
+    ema_test_write_text(in.test, ema_test_test_csv);
+
+    sq_ctx *ctx = sq_ctx_create();
+    SQ_CHECK_STATUS(sq_ema_hammer_read(ctx, in.csv, &in.rec), SQ_OK, ctx);
+    SQ_CHECK_STATUS(sq_ema_frf_run(ctx, &in.rec, NULL, &in.frf), SQ_OK, ctx);
+    SQ_CHECK_STATUS(ema_test_to_uff(ctx, &in.frf.frf, &in.file), SQ_OK, ctx);
+    SQ_CHECK_STATUS(sq_uff_write(ctx, in.uff, &in.file, 0), SQ_OK, ctx);
+    SQ_CHECK_STATUS(sq_ema_modes_read(ctx, in.analysis, &in.an), SQ_OK, ctx);
+    SQ_CHECK_STATUS(sq_ema_modes_read(ctx, in.test, &in.te), SQ_OK, ctx);
+    for (int what = 0; sq_test_failures == 0 && what < NSTAGE; what++) {
+        long failures = 0, k = 0;
+        sq_status s = SQ_ERR_NOMEM;
+        for (; s == SQ_ERR_NOMEM && k < 20000; k++) {
+            sq_ctx_fail_alloc_after(ctx, k);
+            s = run(ctx, (stage)what);
+            if (s != SQ_OK && s != SQ_ERR_NOMEM)
+                fprintf(stderr, "%s, allocation %ld: %s\n", stage_name[what], k,
+                        sq_ctx_last_error(ctx));
+            SQ_CHECK(s == SQ_OK || s == SQ_ERR_NOMEM, "only success or out of memory");
+            failures += s == SQ_ERR_NOMEM;
+        }
+        sq_ctx_fail_alloc_after(ctx, -1);
+        printf("%s: %ld allocations made to fail\n", stage_name[what], failures);
+        SQ_CHECK(failures > 0 && s == SQ_OK, "allocations failed, then the call succeeded");
+    }
+    sq_ema_mode_set_free(&in.an);
+    sq_ema_mode_set_free(&in.te);
+    sq_uff_file_free(&in.file);
+    sq_ema_frf_result_free(&in.frf);
+    sq_ema_hammer_free(&in.rec);
+    sq_ctx_free(ctx);
+    remove(in.csv);
+    remove(in.uff);
+    remove(in.analysis);
+    remove(in.test);
+    rmdir(dir);
+    SQ_TEST_DONE();
+}
