@@ -58,21 +58,28 @@ static int report(sq_cli *cli, const sq_dyn_model *m, const sq_dyn_simulate_resu
     return 0;
 }
 
-static int run(sq_cli *cli)
+int sq_cli_dyn_run(sq_cli *cli, int (*analyse)(sq_cli *cli, const sq_dyn_model *model))
 {
     sq_dyn_model *m = NULL;
     int code = sq_cli_dyn_load(cli, &m);
-    if (code)
-        return code;
+    if (!code)
+        code = analyse(cli, m);
+    sq_dyn_model_free(m);
+    return code;
+}
+
+static int simulate(sq_cli *cli, const sq_dyn_model *m)
+{
     sq_dyn_simulate_result r;
     sq_status s = sq_dyn_simulate_run(cli->ctx, m, NULL, &r);
     if (s == SQ_OK && cli->out_dir)
         s = sq_dyn_simulate_write(cli->ctx, cli->out_dir, m, &r);
-    code = s == SQ_OK ? report(cli, m, &r) : sq_cli_fail(cli, s);
+    int code = s == SQ_OK ? report(cli, m, &r) : sq_cli_fail(cli, s);
     sq_dyn_simulate_result_free(&r);
-    sq_dyn_model_free(m);
     return code;
 }
+
+static int run(sq_cli *cli) { return sq_cli_dyn_run(cli, simulate); }
 
 static const sq_cli_option options[] = {{NULL, 0, 0, NULL}};
 

@@ -46,19 +46,16 @@ static int report(sq_cli *cli, const sq_dyn_model *m, const sq_dyn_stability_res
     return 0;
 }
 
-static int run(sq_cli *cli)
+static int stability(sq_cli *cli, const sq_dyn_model *m)
 {
-    sq_dyn_model *m = NULL;
-    int code = sq_cli_dyn_load(cli, &m);
-    if (code)
-        return code;
     sq_dyn_stability_result r;
     sq_status s = sq_dyn_stability_run(cli->ctx, m, NULL, &r);
-    code = s == SQ_OK ? report(cli, m, &r) : sq_cli_fail(cli, s);
+    int code = s == SQ_OK ? report(cli, m, &r) : sq_cli_fail(cli, s);
     sq_dyn_stability_result_free(&r);
-    sq_dyn_model_free(m);
     return code;
 }
+
+static int run(sq_cli *cli) { return sq_cli_dyn_run(cli, stability); }
 
 static const sq_cli_option options[] = {{NULL, 0, 0, NULL}};
 

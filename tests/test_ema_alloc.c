@@ -39,6 +39,7 @@ static const char *const stage_name[NSTAGE] = {
 static struct {
     char csv[512], uff[128], analysis[128], test[128];
     sq_ema_hammer rec;
+    sq_ema_frf_options opt;
     sq_ema_frf_result frf;
     sq_uff_file file;
     sq_ema_mode_set an, te;
@@ -79,7 +80,7 @@ static sq_status run(sq_ctx *ctx, stage what)
     }
     case STAGE_FRF: {
         sq_ema_frf_result r;
-        s = sq_ema_frf_run(ctx, &in.rec, NULL, &r);
+        s = sq_ema_frf_run(ctx, &in.rec, &in.opt, &r);
         sq_ema_frf_result_free(&r);
         break;
     }
@@ -138,7 +139,8 @@ int main(void)
 
     sq_ctx *ctx = sq_ctx_create();
     SQ_CHECK_STATUS(sq_ema_hammer_read(ctx, in.csv, &in.rec), SQ_OK, ctx);
-    SQ_CHECK_STATUS(sq_ema_frf_run(ctx, &in.rec, NULL, &in.frf), SQ_OK, ctx);
+    sq_ema_frf_defaults(&in.opt);
+    SQ_CHECK_STATUS(sq_ema_frf_run(ctx, &in.rec, &in.opt, &in.frf), SQ_OK, ctx);
     SQ_CHECK_STATUS(ema_test_to_uff(ctx, &in.frf.frf, &in.file), SQ_OK, ctx);
     SQ_CHECK_STATUS(sq_uff_write(ctx, in.uff, &in.file, 0), SQ_OK, ctx);
     SQ_CHECK_STATUS(sq_ema_modes_read(ctx, in.analysis, &in.an), SQ_OK, ctx);

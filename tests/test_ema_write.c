@@ -137,7 +137,9 @@ static void test_write(sq_ctx *ctx)
     memset(&fit, 0, sizeof fit);
     memset(c, 0, sizeof c);
     SQ_CHECK_STATUS(sq_ema_hammer_read(ctx, csv, &rec), SQ_OK, ctx);
-    SQ_CHECK_STATUS(sq_ema_frf_run(ctx, &rec, NULL, &fr), SQ_OK, ctx);
+    sq_ema_frf_options fopt;
+    sq_ema_frf_defaults(&fopt);
+    SQ_CHECK_STATUS(sq_ema_frf_run(ctx, &rec, &fopt, &fr), SQ_OK, ctx);
     if (sq_test_failures == 0) {
         static const char *const files[] = {"frf.csv", "frf.uff", "impacts.csv",
                                             "frf_magnitude.png", "frf_phase.png",

@@ -180,7 +180,7 @@ typedef struct {
 } sq_ema_frf_result;
 
 /* Detect impacts, window, average the spectra (FFTW) and form H1, H2 and coherence, into
- * a caller-owned result (zeroed first; opt NULL: the defaults).  No usable impact (all
+ * a caller-owned result (zeroed first).  No usable impact (all
  * double hits or overloads, or none found): SQ_ERR_INPUT. */
 sq_status sq_ema_frf_run(sq_ctx *ctx, const sq_ema_hammer *rec, const sq_ema_frf_options *opt,
                          sq_ema_frf_result *result);

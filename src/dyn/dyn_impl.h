@@ -94,6 +94,10 @@ static inline double dyn_normal(const dyn_sys *S, int i, const double *y)
 char *dyn_strdup(sq_ctx *ctx, const char *s);
 /* dir/name after creating dir (sq_make_dirs); NULL when either fails. */
 char *dyn_out_path(sq_ctx *ctx, const char *dir, const char *name);
+/* dir/name as CSV (sq_csv_write); SQ_ERR_NOMEM when the path cannot be made. */
+sq_status dyn_write_table(sq_ctx *ctx, const char *dir, const char *name, size_t rows,
+                          size_t cols, const char *const *head, const double *data,
+                          const char *comment);
 
 /* Build / free the compiled system. */
 sq_status dyn_sys_build(sq_ctx *ctx, const sq_dyn_model *m, dyn_sys *S);

@@ -20,9 +20,7 @@ const char *sq_dyn_mode_name(sq_dyn_contact_mode m)
 
 void sq_dyn_simulate_defaults(sq_dyn_simulate_options *opt)
 {
-    opt->analyse = 1;
-    opt->keep_history = 1;
-    opt->spectrum = 1;
+    *opt = (sq_dyn_simulate_options){.analyse = 1, .keep_history = 1, .spectrum = 1};
 }
 
 void sq_dyn_simulate_config(sq_config *cfg, sq_dyn_simulate_options *opt)

@@ -14,6 +14,20 @@ char *dyn_out_path(sq_ctx *ctx, const char *dir, const char *name)
     return sq_path_join(dir, name);
 }
 
+sq_status dyn_write_table(sq_ctx *ctx, const char *dir, const char *name, size_t rows,
+                          size_t cols, const char *const *head, const double *data,
+                          const char *comment)
+{
+    char *path = dyn_out_path(ctx, dir, name);
+    sq_status s = SQ_ERR_NOMEM; /* what the CLI said when the path could not be made */
+    if (path) {
+        sq_table t = {rows, cols, head, data};
+        s = sq_csv_write(ctx, path, &t, comment);
+    }
+    free(path);
+    return s;
+}
+
 /* A CSV table being filled: column names built from dof/contact names, then written. */
 typedef struct {
     sq_ctx *ctx;
@@ -43,20 +57,16 @@ static void tb_name(table_buf *t, size_t col, const char *name, const char *suff
 /* Write (when every name was built) and free. */
 static sq_status tb_write(table_buf *t, const char *dir, const char *file, const char *comment)
 {
-    char *path = dyn_out_path(t->ctx, dir, file);
-    int ok = path && t->names && t->data;
+    int ok = t->names && t->data;
     for (size_t j = 0; ok && j < t->cols; j++)
         ok = t->names[j] != NULL;
-    sq_status s = SQ_ERR_NOMEM;
-    if (ok) {
-        sq_table tab = {t->rows, t->cols, (const char *const *)t->names, t->data};
-        s = sq_csv_write(t->ctx, path, &tab, comment);
-    }
+    sq_status s = ok ? dyn_write_table(t->ctx, dir, file, t->rows, t->cols,
+                                       (const char *const *)t->names, t->data, comment)
+                     : SQ_ERR_NOMEM;
     for (size_t j = 0; t->names && j < t->cols; j++)
         free(t->names[j]);
     free(t->names);
     free(t->data);
-    free(path);
     return s;
 }
 
@@ -97,25 +107,21 @@ static sq_status write_events(sq_ctx *ctx, const char *dir, const sq_dyn_simulat
     static const char *const head[] = {"time_s", "contact", "from_mode", "to_mode",
                                        "slider_displacement_m"};
     double *data = sq_calloc(ctx, r->nevent * 5 + 1, sizeof *data);
-    char *path = data ? dyn_out_path(ctx, dir, "events.csv") : NULL;
-    sq_status s = SQ_ERR_NOMEM;
-    if (data && path) {
-        for (size_t i = 0; i < r->nevent; i++) {
-            const sq_dyn_event *e = &r->events[i];
-            double *row = data + 5 * i;
-            row[0] = e->t;
-            row[1] = e->contact;
-            row[2] = e->from;
-            row[3] = e->to;
-            row[4] = e->x_slider;
-        }
-        sq_table t = {r->nevent, 5, head, data};
-        s = sq_csv_write(ctx, path, &t,
-                         "stick-slip transitions; contact = friction index in file order; "
-                         "modes: 0 slip, 1 stick, 2 separated");
+    if (!data)
+        return SQ_ERR_NOMEM;
+    for (size_t i = 0; i < r->nevent; i++) {
+        const sq_dyn_event *e = &r->events[i];
+        double *row = data + 5 * i;
+        row[0] = e->t;
+        row[1] = e->contact;
+        row[2] = e->from;
+        row[3] = e->to;
+        row[4] = e->x_slider;
     }
+    sq_status s = dyn_write_table(ctx, dir, "events.csv", r->nevent, 5, head, data,
+                                  "stick-slip transitions; contact = friction index in file "
+                                  "order; modes: 0 slip, 1 stick, 2 separated");
     free(data);
-    free(path);
     return s;
 }
 

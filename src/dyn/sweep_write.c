@@ -23,32 +23,28 @@ static sq_status write_csv(sq_ctx *ctx, const char *dir, const sq_dyn_sweep_opti
         names[nc++] = "period_s";
     }
     double *data = sq_calloc(ctx, r->npoint * nc + 1, sizeof *data);
-    char *path = data ? dyn_out_path(ctx, dir, "sweep.csv") : NULL;
-    sq_status s = SQ_ERR_NOMEM;
-    if (data && path) {
-        for (size_t p = 0; p < r->npoint; p++) {
-            double *row = data + p * nc;
-            size_t k = 0;
-            row[k++] = r->value0[p / r->n1];
-            if (r->naxis == 2)
-                row[k++] = r->value1[p % r->n1];
-            row[k++] = r->max_real[p];
-            row[k++] = r->frequency_hz[p];
-            row[k++] = r->stable[p];
-            if (r->simulated) {
-                row[k++] = r->classification[p];
-                row[k++] = r->amplitude[p];
-                row[k++] = r->period_s[p];
-            }
+    if (!data)
+        return SQ_ERR_NOMEM;
+    for (size_t p = 0; p < r->npoint; p++) {
+        double *row = data + p * nc;
+        size_t k = 0;
+        row[k++] = r->value0[p / r->n1];
+        if (r->naxis == 2)
+            row[k++] = r->value1[p % r->n1];
+        row[k++] = r->max_real[p];
+        row[k++] = r->frequency_hz[p];
+        row[k++] = r->stable[p];
+        if (r->simulated) {
+            row[k++] = r->classification[p];
+            row[k++] = r->amplitude[p];
+            row[k++] = r->period_s[p];
         }
-        sq_table t = {r->npoint, nc, names, data};
-        s = sq_csv_write(ctx, path, &t,
-                         "parameter sweep; stable: 1 yes, 0 no, -1 no equilibrium; "
-                         "classification: 0 steady_sliding, 1 limit_cycle, 2 divergent, "
-                         "3 unsettled, -1 failed");
     }
+    sq_status s = dyn_write_table(ctx, dir, "sweep.csv", r->npoint, nc, names, data,
+                                  "parameter sweep; stable: 1 yes, 0 no, -1 no equilibrium; "
+                                  "classification: 0 steady_sliding, 1 limit_cycle, 2 divergent, "
+                                  "3 unsettled, -1 failed");
     free(data);
-    free(path);
     return s;
 }
 

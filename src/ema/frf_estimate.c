@@ -91,11 +91,6 @@ sq_status sq_ema_frf_run(sq_ctx *ctx, const sq_ema_hammer *rec, const sq_ema_frf
                          sq_ema_frf_result *out)
 {
     memset(out, 0, sizeof *out);
-    sq_ema_frf_options defaults;
-    if (!opt) {
-        sq_ema_frf_defaults(&defaults);
-        opt = &defaults;
-    }
     out->estimator = opt->estimator;
     size_t n = rec->n, nr = rec->nresp;
     size_t *hit = sq_calloc(ctx, n, sizeof *hit);
