@@ -192,17 +192,18 @@ int main(int argc, char **argv)
     printf("  final state: |squeal - GSL| = %.2e m, |GSL - plain| = %.2e m\n", dg, dp);
 
     /* 100 x 100 stability sweep */
-    sq_dyn_sweep_options spec = {0};
+    sq_dyn_sweep_options spec;
+    sq_dyn_sweep_defaults(&spec);
     sq_dyn_axis_parse(ctx, "friction pad_disc.beta=0:0.5:100", &spec.axis[0]);
     sq_dyn_axis_parse(ctx, "damper c1.damping=0.01:0.5:100", &spec.axis[1]);
     spec.naxis = 2;
     double wall[2] = {INFINITY, INFINITY}, pcpu[2] = {0, 0};
     for (int round = 0; round < rounds; round++)
         for (int th = 1; th <= 2; th++) {
-            sq_dyn_sweep_result r_r = {0}, *r = &r_r;
+            sq_dyn_sweep_result r;
             sq_ctx_set_threads(ctx, th);
             double t0 = now(), c0 = process_cpu();
-            if (sq_dyn_sweep_run(ctx, m, &spec, r) != SQ_OK) {
+            if (sq_dyn_sweep_run(ctx, m, &spec, &r) != SQ_OK) {
                 fprintf(stderr, "%s\n", sq_ctx_last_error(ctx));
                 return 1;
             }
@@ -211,7 +212,7 @@ int main(int argc, char **argv)
                 wall[th - 1] = dt;
                 pcpu[th - 1] = process_cpu() - c0;
             }
-            sq_dyn_sweep_result_free(r);
+            sq_dyn_sweep_result_free(&r);
         }
     load_average(load, sizeof load);
     printf("100 x 100 stability sweep, best of %d: %.3f s on 1 thread, %.3f s on 2 (speed-up "

@@ -60,9 +60,9 @@ static sq_status run(sq_ctx *ctx, stage what, sq_dyn_model *m)
     case STAGE_LOAD: {
         sq_dyn_model *loaded = NULL;
         s = load(ctx, &loaded);
-        sq_dyn_model *copy = s == SQ_OK ? sq_dyn_model_copy(ctx, loaded) : NULL;
-        if (s == SQ_OK && !copy)
-            s = SQ_ERR_NOMEM;
+        sq_dyn_model *copy = NULL;
+        if (s == SQ_OK)
+            s = sq_dyn_model_copy(ctx, loaded, &copy);
         sq_dyn_model_free(copy);
         sq_dyn_model_free(loaded);
         break;

@@ -101,7 +101,9 @@ sq_status sq_dyn_model_create(sq_ctx *ctx, sq_config *cfg, sq_dyn_model **out);
 /* Re-check the numeric constraints (after a change of fields); SQ_ERR_INPUT with detail.
  * The [simulate] fields are checked when duration is set (not NAN). */
 sq_status sq_dyn_check(sq_ctx *ctx, const sq_dyn_model *model);
-sq_dyn_model *sq_dyn_model_copy(sq_ctx *ctx, const sq_dyn_model *model);
+/* A deep copy of model into *out (NULL on error: SQ_ERR_NOMEM); free it with
+ * sq_dyn_model_free. */
+sq_status sq_dyn_model_copy(sq_ctx *ctx, const sq_dyn_model *model, sq_dyn_model **out);
 void sq_dyn_model_free(sq_dyn_model *model);
 /* Index of a dof by name, or -1. */
 int sq_dyn_dof_index(const sq_dyn_model *model, const char *name);

@@ -80,11 +80,12 @@ static char *dup_name(sq_ctx *ctx, const char *s, int *fail)
     return p;
 }
 
-sq_dyn_model *sq_dyn_model_copy(sq_ctx *ctx, const sq_dyn_model *m)
+sq_status sq_dyn_model_copy(sq_ctx *ctx, const sq_dyn_model *m, sq_dyn_model **out)
 {
+    *out = NULL;
     sq_dyn_model *c = sq_calloc(ctx, 1, sizeof *c);
     if (!c)
-        return NULL;
+        return SQ_ERR_NOMEM;
     int fail = 0;
     *c = *m;
     c->dofs = dup_array(ctx, m->dofs, m->ndof, sizeof *m->dofs, &fail);
@@ -100,8 +101,7 @@ sq_dyn_model *sq_dyn_model_copy(sq_ctx *ctx, const sq_dyn_model *m)
         /* the element arrays still point into m: forget their counts before freeing */
         c->ndof = c->nspring = c->ndamper = c->nforce = c->nfriction = 0;
         sq_dyn_model_free(c);
-        sq_error(ctx, SQ_ERR_NOMEM, "out of memory copying the model");
-        return NULL;
+        return sq_error(ctx, SQ_ERR_NOMEM, "out of memory copying the model");
     }
     for (size_t i = 0; i < m->ndof; i++)
         c->dofs[i].name = dup_name(ctx, m->dofs[i].name, &fail);
@@ -125,10 +125,10 @@ sq_dyn_model *sq_dyn_model_copy(sq_ctx *ctx, const sq_dyn_model *m)
     }
     if (fail) {
         sq_dyn_model_free(c);
-        sq_error(ctx, SQ_ERR_NOMEM, "out of memory copying the model");
-        return NULL;
+        return sq_error(ctx, SQ_ERR_NOMEM, "out of memory copying the model");
     }
-    return c;
+    *out = c;
+    return SQ_OK;
 }
 
 sq_status sq_dyn_check(sq_ctx *ctx, const sq_dyn_model *m)

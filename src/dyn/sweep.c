@@ -170,8 +170,8 @@ static sq_status resolve(sq_ctx *ctx, sq_dyn_model *mc, const sq_dyn_sweep_optio
 static sq_status check_points(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_sweep_options *spec,
                               const sq_dyn_sweep_result *r)
 {
-    sq_dyn_model *mc = sq_dyn_model_copy(ctx, m);
-    if (!mc)
+    sq_dyn_model *mc = NULL;
+    if (sq_dyn_model_copy(ctx, m, &mc) != SQ_OK)
         return SQ_ERR_NOMEM;
     double *f[2];
     sq_status st = resolve(ctx, mc, spec, f);
@@ -228,7 +228,9 @@ sq_status sq_dyn_sweep_run(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_swee
         /* a context per thread (a context is not thread-safe); one thread runs in the
          * caller's, so its allocations and messages are the caller's */
         sq_ctx *tctx = threads == 1 ? ctx : sq_ctx_create();
-        sq_dyn_model *mc = tctx ? sq_dyn_model_copy(tctx, m) : NULL;
+        sq_dyn_model *mc = NULL;
+        if (tctx)
+            sq_dyn_model_copy(tctx, m, &mc);
         double *f[2] = {NULL, NULL};
         if (!mc || resolve(tctx, mc, spec, f) != SQ_OK) {
 #pragma omp atomic write
