@@ -110,11 +110,9 @@ sq_status sq_dyn_stability_run(sq_ctx *ctx, const sq_dyn_model *m,
                                const sq_dyn_stability_options *opt, sq_dyn_stability_result *r)
 {
     memset(r, 0, sizeof *r);
-    sq_dyn_stability_options o;
-    if (opt)
-        o = *opt;
-    else
-        sq_dyn_stability_defaults(&o);
+    sq_dyn_stability_options defaults;
+    sq_dyn_stability_defaults(&defaults);
+    const int max_iterations = opt ? opt->max_iterations : defaults.max_iterations;
     for (size_t i = 0; i < m->nfriction; i++)
         if (m->frictions[i].speed == 0)
             return sq_error(ctx, SQ_ERR_INPUT,
@@ -163,7 +161,7 @@ sq_status sq_dyn_stability_run(sq_ctx *ctx, const sq_dyn_model *m,
         vscale = fmax(vscale, fabs(S.c[i].speed));
     /* Newton on a(x, v = 0) = 0, minimum-norm steps (rigid modes without force) */
     int converged = 0;
-    for (int it = 0; it < o.max_iterations && !converged; it++) {
+    for (int it = 0; it < max_iterations && !converged; it++) {
         if (slide(&S, y, mode, dir, a)) {
             st = sq_error(ctx, SQ_ERR_SINGULAR, "singular contact constraint");
             goto fail;
@@ -187,7 +185,7 @@ sq_status sq_dyn_stability_run(sq_ctx *ctx, const sq_dyn_model *m,
     }
     if (!converged) {
         st = sq_error(ctx, SQ_ERR_NOCONV, "Newton did not find the steady-sliding equilibrium in "
-                                          "%d iterations", o.max_iterations);
+                                          "%d iterations", max_iterations);
         goto fail;
     }
     slide(&S, y, mode, dir, a);
