@@ -387,24 +387,40 @@ static void read_initial(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model *
 static const char *const method_names[] = {"adaptive", "rk4", NULL};
 static const char *const compile_names[] = {"auto", "off", NULL};
 
+/* The [simulate] settings of a model whose section leaves them out: the one place they
+ * are written (docs/dyn.md quotes them).  Without a [simulate] section there is no
+ * duration: such a model is for stability and sweeps. */
+static void simulate_defaults(sq_dyn_model *m)
+{
+    m->duration = NAN;
+    m->method = SQ_DYN_ADAPTIVE;
+    m->compile_off = 0;
+    m->time_step = 0.01;
+    m->rtol = 1e-8;
+    m->atol = 1e-10;
+    m->settle_fraction = 0.5;
+}
+
 static void read_simulate(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model *m)
 {
     int have = sq_config_has_section(cfg, "simulate");
-    m->duration = NAN;
-    if (have)
+    simulate_defaults(m);
+    if (have) /* a [simulate] section must say how long */
         sq_config_real(cfg, "simulate", "duration", &m->duration, SQ_POSITIVE("s"));
-    int method = 0;
-    sq_config_choice(cfg, "simulate", "method", &method, 0, 0, method_names);
+    int method = (int)m->method;
+    sq_config_choice(cfg, "simulate", "method", &method, 0, method, method_names);
     m->method = (sq_dyn_method)method;
-    sq_config_choice(cfg, "simulate", "compile", &m->compile_off, 0, 0, compile_names);
-    sq_config_real(cfg, "simulate", "time_step", &m->time_step, SQ_POSITIVE_OR(0.01, "s"));
-    sq_real_spec tol = {0, 1e-8, 0, 1e-2, 1, 0, ""};
+    sq_config_choice(cfg, "simulate", "compile", &m->compile_off, 0, m->compile_off,
+                     compile_names);
+    sq_config_real(cfg, "simulate", "time_step", &m->time_step,
+                   SQ_POSITIVE_OR(m->time_step, "s"));
+    sq_real_spec tol = {0, m->rtol, 0, 1e-2, 1, 0, ""};
     sq_config_real(cfg, "simulate", "rtol", &m->rtol, tol);
-    tol.def = 1e-10;
+    tol.def = m->atol;
     tol.hi = INFINITY;
     tol.unit = "m";
     sq_config_real(cfg, "simulate", "atol", &m->atol, tol);
-    sq_real_spec frac = {0, 0.5, 0, 1, 1, 1, ""};
+    sq_real_spec frac = {0, m->settle_fraction, 0, 1, 1, 1, ""};
     sq_config_real(cfg, "simulate", "settle_fraction", &m->settle_fraction, frac);
     if (have && m->duration > 0 && m->time_step > m->duration)
         sq_config_problem(cfg, "simulate", "time_step",
