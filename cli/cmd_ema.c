@@ -118,22 +118,17 @@ static int report(sq_cli *cli, const sq_ema_fit_result *r, const sq_ema_lscf_opt
 static int run(sq_cli *cli)
 {
     sq_ctx *ctx = cli->ctx;
-    double fmin = 0, fmax = 0, tau = -1, threshold = 0.01;
-    long order_max = 40;
-    if (sq_cli_opt_real(cli, "fmin", 0, 1e9, &fmin) < 0 ||
-        sq_cli_opt_real(cli, "fmax", 0, 1e9, &fmax) < 0 ||
-        sq_cli_opt_long(cli, "order-max", 2, 1000, &order_max) < 0 ||
-        sq_cli_opt_real(cli, "exp-tau", 0, 1e6, &tau) < 0 ||
-        sq_cli_opt_real(cli, "threshold", 0, 1, &threshold) < 0)
-        return 2;
-    if (fmax > 0 && fmax <= fmin)
-        return sq_cli_usage_error(cli, "--fmax %g must be above --fmin %g", fmax, fmin);
     sq_ema_fit_options opt;
     sq_ema_fit_defaults(&opt);
-    opt.fmin = fmin;
-    opt.fmax = fmax;
-    opt.exp_tau = tau;
-    opt.threshold = threshold;
+    long order_max = opt.lscf.order_max;
+    if (sq_cli_opt_real(cli, "fmin", 0, 1e9, &opt.fmin) < 0 ||
+        sq_cli_opt_real(cli, "fmax", 0, 1e9, &opt.fmax) < 0 ||
+        sq_cli_opt_long(cli, "order-max", 2, 1000, &order_max) < 0 ||
+        sq_cli_opt_real(cli, "exp-tau", 0, 1e6, &opt.exp_tau) < 0 ||
+        sq_cli_opt_real(cli, "threshold", 0, 1, &opt.threshold) < 0)
+        return 2;
+    if (opt.fmax > 0 && opt.fmax <= opt.fmin)
+        return sq_cli_usage_error(cli, "--fmax %g must be above --fmin %g", opt.fmax, opt.fmin);
     opt.lscf.order_max = (int)order_max;
     const char *method = sq_cli_opt(cli, "method");
     if (method) {
