@@ -201,6 +201,9 @@ void sq_output_abort(sq_output *out);
 sq_status sq_make_dirs(sq_ctx *ctx, const char *dir);
 /* Join dir and name into a new string ("dir/name"); dir NULL or "" gives name. */
 char *sq_path_join(sq_ctx *ctx, const char *dir, const char *name);
+/* dir/name for an output file, dir created first: NULL when the directory cannot be made
+ * or memory runs out (the detail is the context's). */
+char *sq_output_path(sq_ctx *ctx, const char *dir, const char *name);
 
 /* A table of real numbers, row-major: data[row * ncols + col]. */
 typedef struct {
@@ -212,6 +215,10 @@ typedef struct {
 /* Write a table as CSV (header line, then rows with %.10g), atomically.
  * `comment` (may be NULL) goes first as "# ..." lines. */
 sq_status sq_csv_write(sq_ctx *ctx, const char *path, const sq_table *table, const char *comment);
+/* The same, of a rows x cols table, into dir/name (dir created first). */
+sq_status sq_csv_write_in(sq_ctx *ctx, const char *dir, const char *name, size_t rows,
+                          size_t cols, const char *const *header, const double *data,
+                          const char *comment);
 
 
 /* Read a CSV of numbers with a header line.  Lines starting with '#' are skipped.

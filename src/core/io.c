@@ -55,6 +55,13 @@ sq_status sq_make_dirs(sq_ctx *ctx, const char *dir)
     return SQ_OK;
 }
 
+char *sq_output_path(sq_ctx *ctx, const char *dir, const char *name)
+{
+    if (sq_make_dirs(ctx, dir) != SQ_OK)
+        return NULL;
+    return sq_path_join(ctx, dir, name);
+}
+
 sq_status sq_output_open(sq_ctx *ctx, const char *path, sq_output *out)
 {
     memset(out, 0, sizeof *out);
@@ -128,4 +135,17 @@ sq_status sq_csv_write(sq_ctx *ctx, const char *path, const sq_table *t, const c
         fputc('\n', o.fp);
     }
     return sq_output_commit(ctx, &o);
+}
+
+sq_status sq_csv_write_in(sq_ctx *ctx, const char *dir, const char *name, size_t rows,
+                          size_t cols, const char *const *header, const double *data,
+                          const char *comment)
+{
+    char *path = sq_output_path(ctx, dir, name);
+    if (!path)
+        return sq_make_dirs(ctx, dir) == SQ_OK ? SQ_ERR_NOMEM : SQ_ERR_IO;
+    sq_table t = {rows, cols, header, data};
+    sq_status s = sq_csv_write(ctx, path, &t, comment);
+    free(path);
+    return s;
 }

@@ -49,17 +49,6 @@ void sq_dyn_model_free(sq_dyn_model *m)
     free(m);
 }
 
-char *dyn_strdup(sq_ctx *ctx, const char *s)
-{
-    if (!s)
-        return NULL;
-    size_t n = strlen(s) + 1;
-    char *p = sq_calloc(ctx, n, 1);
-    if (p)
-        memcpy(p, s, n);
-    return p;
-}
-
 static void *dup_array(sq_ctx *ctx, const void *src, size_t n, size_t size, int *fail)
 {
     void *p = sq_calloc(ctx, n + 1, size);
@@ -74,17 +63,18 @@ static void *dup_array(sq_ctx *ctx, const void *src, size_t n, size_t size, int 
 
 static char *dup_name(sq_ctx *ctx, const char *s, int *fail)
 {
-    char *p = dyn_strdup(ctx, s);
+    char *p = sq_strdup(ctx, s);
     if (s && !p)
         *fail = 1;
     return p;
 }
 
-sq_dyn_model *sq_dyn_model_copy(sq_ctx *ctx, const sq_dyn_model *m)
+sq_status sq_dyn_model_copy(sq_ctx *ctx, const sq_dyn_model *m, sq_dyn_model **out)
 {
+    *out = NULL;
     sq_dyn_model *c = sq_calloc(ctx, 1, sizeof *c);
     if (!c)
-        return NULL;
+        return SQ_ERR_NOMEM;
     int fail = 0;
     *c = *m;
     c->dofs = dup_array(ctx, m->dofs, m->ndof, sizeof *m->dofs, &fail);
@@ -100,8 +90,7 @@ sq_dyn_model *sq_dyn_model_copy(sq_ctx *ctx, const sq_dyn_model *m)
         /* the element arrays still point into m: forget their counts before freeing */
         c->ndof = c->nspring = c->ndamper = c->nforce = c->nfriction = 0;
         sq_dyn_model_free(c);
-        sq_error(ctx, SQ_ERR_NOMEM, "out of memory copying the model");
-        return NULL;
+        return sq_error(ctx, SQ_ERR_NOMEM, "out of memory copying the model");
     }
     for (size_t i = 0; i < m->ndof; i++)
         c->dofs[i].name = dup_name(ctx, m->dofs[i].name, &fail);
@@ -125,10 +114,10 @@ sq_dyn_model *sq_dyn_model_copy(sq_ctx *ctx, const sq_dyn_model *m)
     }
     if (fail) {
         sq_dyn_model_free(c);
-        sq_error(ctx, SQ_ERR_NOMEM, "out of memory copying the model");
-        return NULL;
+        return sq_error(ctx, SQ_ERR_NOMEM, "out of memory copying the model");
     }
-    return c;
+    *out = c;
+    return SQ_OK;
 }
 
 sq_status sq_dyn_check(sq_ctx *ctx, const sq_dyn_model *m)

@@ -23,7 +23,7 @@ static size_t tokens(char *s, char **tok, size_t max)
 }
 
 /* Allocation through the context (so a failing-allocator test reaches it); a failure sets
- * *nomem, which sq_dyn_load turns into SQ_ERR_NOMEM. */
+ * *nomem, which sq_dyn_model_create turns into SQ_ERR_NOMEM. */
 static void *lcalloc(sq_ctx *ctx, int *nomem, size_t n, size_t size)
 {
     void *p = sq_calloc(ctx, n, size);
@@ -34,7 +34,7 @@ static void *lcalloc(sq_ctx *ctx, int *nomem, size_t n, size_t size)
 
 static char *lstrdup(sq_ctx *ctx, int *nomem, const char *s)
 {
-    char *p = dyn_strdup(ctx, s);
+    char *p = sq_strdup(ctx, s);
     if (s && !p)
         *nomem = 1;
     return p;
@@ -164,11 +164,19 @@ done:
     return ok ? 0 : -1;
 }
 
+/* Section i of kind ("dof", "spring", ...), its label copied into *name. */
+static const char *named_section(sq_ctx *ctx, int *nomem, sq_config *cfg, const char *kind,
+                                 size_t i, char **name)
+{
+    const char *sec = sq_config_section(cfg, kind, i);
+    *name = lstrdup(ctx, nomem, sq_config_section_label(sec));
+    return sec;
+}
+
 static void read_dofs(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model *m)
 {
     for (size_t i = 0; i < m->ndof; i++) {
-        const char *sec = sq_config_section(cfg, "dof", i);
-        m->dofs[i].name = lstrdup(ctx, nomem, sq_config_section_label(sec));
+        const char *sec = named_section(ctx, nomem, cfg, "dof", i, &m->dofs[i].name);
         sq_config_real(cfg, sec, "mass", &m->dofs[i].mass, SQ_POSITIVE("kg"));
     }
 }
@@ -176,17 +184,15 @@ static void read_dofs(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model *m)
 static void read_elements(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model *m)
 {
     for (size_t i = 0; i < m->nspring; i++) {
-        const char *sec = sq_config_section(cfg, "spring", i);
         sq_dyn_spring *s = &m->springs[i];
-        s->name = lstrdup(ctx, nomem, sq_config_section_label(sec));
+        const char *sec = named_section(ctx, nomem, cfg, "spring", i, &s->name);
         read_pair(ctx, nomem, cfg, m, sec, &s->a, &s->b);
         sq_config_real(cfg, sec, "stiffness", &s->stiffness, SQ_ANY_OR(0, "N/m"));
         sq_config_real(cfg, sec, "cubic", &s->cubic, SQ_ANY_OR(0, "N/m^3"));
     }
     for (size_t i = 0; i < m->ndamper; i++) {
-        const char *sec = sq_config_section(cfg, "damper", i);
         sq_dyn_damper *d = &m->dampers[i];
-        d->name = lstrdup(ctx, nomem, sq_config_section_label(sec));
+        const char *sec = named_section(ctx, nomem, cfg, "damper", i, &d->name);
         read_pair(ctx, nomem, cfg, m, sec, &d->a, &d->b);
         sq_config_real(cfg, sec, "damping", &d->damping, SQ_NONNEGATIVE_OR(0, "N s/m"));
     }
@@ -195,9 +201,8 @@ static void read_elements(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model 
 static void read_forces(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model *m)
 {
     for (size_t i = 0; i < m->nforce; i++) {
-        const char *sec = sq_config_section(cfg, "force", i);
         sq_dyn_force *f = &m->forces[i];
-        f->name = lstrdup(ctx, nomem, sq_config_section_label(sec));
+        const char *sec = named_section(ctx, nomem, cfg, "force", i, &f->name);
         const char *dof = NULL, *table = NULL;
         if (sq_config_string(cfg, sec, "dof", &dof, 1, NULL) > 0)
             f->dof = want_dof(cfg, m, sec, "dof", dof);
@@ -302,9 +307,8 @@ static void read_law(sq_ctx *ctx, int *nomem, sq_config *cfg, const char *sec, s
 static void read_frictions(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model *m)
 {
     for (size_t i = 0; i < m->nfriction; i++) {
-        const char *sec = sq_config_section(cfg, "friction", i);
         sq_dyn_friction *c = &m->frictions[i];
-        c->name = lstrdup(ctx, nomem, sq_config_section_label(sec));
+        const char *sec = named_section(ctx, nomem, cfg, "friction", i, &c->name);
         const char *s = NULL, *cn = NULL;
         c->counter = SQ_DYN_GROUND;
         if (sq_config_string(cfg, sec, "slider", &s, 1, NULL) > 0)
@@ -384,24 +388,40 @@ static void read_initial(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model *
 static const char *const method_names[] = {"adaptive", "rk4", NULL};
 static const char *const compile_names[] = {"auto", "off", NULL};
 
+/* The [simulate] settings of a model whose section leaves them out: the one place they
+ * are written (docs/dyn.md quotes them).  Without a [simulate] section there is no
+ * duration: such a model is for stability and sweeps. */
+static void simulate_defaults(sq_dyn_model *m)
+{
+    m->duration = NAN;
+    m->method = SQ_DYN_ADAPTIVE;
+    m->compile_off = 0;
+    m->time_step = 0.01;
+    m->rtol = 1e-8;
+    m->atol = 1e-10;
+    m->settle_fraction = 0.5;
+}
+
 static void read_simulate(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model *m)
 {
     int have = sq_config_has_section(cfg, "simulate");
-    m->duration = NAN;
-    if (have)
+    simulate_defaults(m);
+    if (have) /* a [simulate] section must say how long */
         sq_config_real(cfg, "simulate", "duration", &m->duration, SQ_POSITIVE("s"));
-    int method = 0;
-    sq_config_choice(cfg, "simulate", "method", &method, 0, 0, method_names);
+    int method = (int)m->method;
+    sq_config_choice(cfg, "simulate", "method", &method, 0, method, method_names);
     m->method = (sq_dyn_method)method;
-    sq_config_choice(cfg, "simulate", "compile", &m->compile_off, 0, 0, compile_names);
-    sq_config_real(cfg, "simulate", "time_step", &m->time_step, SQ_POSITIVE_OR(0.01, "s"));
-    sq_real_spec tol = {0, 1e-8, 0, 1e-2, 1, 0, ""};
+    sq_config_choice(cfg, "simulate", "compile", &m->compile_off, 0, m->compile_off,
+                     compile_names);
+    sq_config_real(cfg, "simulate", "time_step", &m->time_step,
+                   SQ_POSITIVE_OR(m->time_step, "s"));
+    sq_real_spec tol = {0, m->rtol, 0, 1e-2, 1, 0, ""};
     sq_config_real(cfg, "simulate", "rtol", &m->rtol, tol);
-    tol.def = 1e-10;
+    tol.def = m->atol;
     tol.hi = INFINITY;
     tol.unit = "m";
     sq_config_real(cfg, "simulate", "atol", &m->atol, tol);
-    sq_real_spec frac = {0, 0.5, 0, 1, 1, 1, ""};
+    sq_real_spec frac = {0, m->settle_fraction, 0, 1, 1, 1, ""};
     sq_config_real(cfg, "simulate", "settle_fraction", &m->settle_fraction, frac);
     if (have && m->duration > 0 && m->time_step > m->duration)
         sq_config_problem(cfg, "simulate", "time_step",
@@ -412,7 +432,7 @@ static void read_simulate(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model 
     read_flags(ctx, nomem, cfg, m, "phase", m->phase);
 }
 
-sq_status sq_dyn_load(sq_ctx *ctx, sq_config *cfg, sq_dyn_model **out)
+sq_status sq_dyn_model_create(sq_ctx *ctx, sq_config *cfg, sq_dyn_model **out)
 {
     *out = NULL;
     sq_dyn_model *m = sq_calloc(ctx, 1, sizeof *m);

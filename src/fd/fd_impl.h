@@ -4,7 +4,6 @@
 
 #include "squeal/sq_fd.h"
 
-
 /* Radial stencils with coefficients polynomial in s, the symbol of the theta second
  * difference: builds model->radial[0..2] from the ghost-node boundary conditions. */
 sq_status sq_fd_build_radial(sq_ctx *ctx, sq_fd_model *model);
