@@ -8,20 +8,6 @@
 #include "squeal/sq_plate.h"
 #include "squeal/sq_plot.h"
 
-/* A table of nrows x ncols doubles written to dir/name. */
-static sq_status write_table(sq_ctx *ctx, const char *dir, const char *name, size_t nrows,
-                             size_t ncols, const char *const *header, const double *data,
-                             const char *comment)
-{
-    char *path = sq_path_join(ctx, dir, name);
-    if (!path)
-        return SQ_ERR_NOMEM;
-    sq_table t = {nrows, ncols, header, data};
-    sq_status s = sq_csv_write(ctx, path, &t, comment);
-    free(path);
-    return s;
-}
-
 static sq_status write_modes_csv(sq_ctx *ctx, const char *dir, const sq_plate_result *modes)
 {
     static const char *const header[] = {"mode", "frequency_hz", "nodal_diameters",
@@ -35,7 +21,7 @@ static sq_status write_modes_csv(sq_ctx *ctx, const char *dir, const sq_plate_re
                          m->lambda2, m->multiplicity};
         memcpy(data + 6 * i, row, sizeof row);
     }
-    sq_status s = write_table(ctx, dir, "modes.csv", modes->count, 6, header, data,
+    sq_status s = sq_csv_write_in(ctx, dir, "modes.csv", modes->count, 6, header, data,
                               "natural modes; lambda2 = omega a^2 sqrt(rho h / D); modes with "
                               "nodal diameters > 0 are double (sine and cosine), listed once");
     free(data);
@@ -67,7 +53,7 @@ static sq_status write_radial_shapes(sq_ctx *ctx, const char *dir, const sq_plat
             data[i * ncols + j] = sq_plate_mode_shape(&modes->modes[j - 1], disc, r);
     }
     if (s == SQ_OK)
-        s = write_table(ctx, dir, "radial_shapes.csv", NR, ncols, header, data,
+        s = sq_csv_write_in(ctx, dir, "radial_shapes.csv", NR, ncols, header, data,
                         "radial mode shapes W(r), unit maximum; w = W(r) cos(n theta)");
     free(header);
     free(names);
@@ -141,7 +127,7 @@ sq_status sq_plate_fit_write(sq_ctx *ctx, const char *dir, const sq_plate_fit_re
     snprintf(comment, sizeof comment, "equivalent plate: %s = %.8g %s; rms deviation %.4f %%",
              sq_plate_fit_parameter_names[r->parameter], r->fitted_value, thickness ? "m" : "Pa",
              r->rms_percent);
-    s = write_table(ctx, dir, "fit.csv", r->npairs, 5, header, data, comment);
+    s = sq_csv_write_in(ctx, dir, "fit.csv", r->npairs, 5, header, data, comment);
     free(data);
     return s;
 }
