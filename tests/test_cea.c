@@ -8,25 +8,28 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <cholmod.h>
-
 #include "sq_test.h"
 #include "squeal/sq_cea.h"
 
 #define PI 3.14159265358979323846
 
-/* A CHOLMOD copy (stype 0) of a dense column-major n x n matrix; NULL for an all-zero one. */
-static cholmod_sparse *sparse_of(const double *A, size_t n, cholmod_common *cc)
+/* A sparse copy (every entry stored) of a dense column-major n x n matrix; NULL for an
+ * all-zero one. */
+static sq_sparse *sparse_of(sq_ctx *ctx, const double *A, size_t n)
 {
-    int any = 0;
-    for (size_t i = 0; i < n * n; i++)
-        any |= A[i] != 0;
-    if (!any)
-        return NULL;
-    cholmod_dense *D = cholmod_allocate_dense(n, n, n, CHOLMOD_REAL, cc);
-    memcpy(D->x, A, n * n * sizeof(double));
-    cholmod_sparse *S = cholmod_dense_to_sparse(D, 1, cc);
-    cholmod_free_dense(&D, cc);
+    int *ri = malloc(n * n * sizeof *ri), *ci = malloc(n * n * sizeof *ci);
+    double *x = malloc(n * n * sizeof *x);
+    size_t nz = 0;
+    for (size_t j = 0; j < n; j++)
+        for (size_t i = 0; i < n; i++)
+            if (A[i + j * n] != 0)
+                ri[nz] = (int)i, ci[nz] = (int)j, x[nz++] = A[i + j * n];
+    sq_sparse *S = NULL;
+    if (nz)
+        sq_sparse_from_triplets(ctx, n, n, nz, ri, ci, x, SQ_SPARSE_GENERAL, &S);
+    free(ri);
+    free(ci);
+    free(x);
     return S;
 }
 
@@ -36,11 +39,11 @@ static sq_cea_system *system_of(sq_ctx *ctx, size_t n, const double *M, const do
     sq_cea_system *sys;
     if (sq_cea_system_create(ctx, &sys) != SQ_OK)
         return NULL;
-    sys->M = sparse_of(M, n, sys->cc);
-    sys->K = sparse_of(K, n, sys->cc);
-    sys->C = C ? sparse_of(C, n, sys->cc) : NULL;
-    sys->F = F ? sparse_of(F, n, sys->cc) : NULL;
-    sys->G = G ? sparse_of(G, n, sys->cc) : NULL;
+    sys->M = sparse_of(ctx, M, n);
+    sys->K = sparse_of(ctx, K, n);
+    sys->C = C ? sparse_of(ctx, C, n) : NULL;
+    sys->F = F ? sparse_of(ctx, F, n) : NULL;
+    sys->G = G ? sparse_of(ctx, G, n) : NULL;
     if (sq_cea_system_check(ctx, sys) != SQ_OK) {
         fprintf(stderr, "system check: %s\n", sq_ctx_last_error(ctx));
         sq_cea_system_free(sys);

@@ -8,8 +8,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <cholmod.h>
-
 #include "sq_test.h"
 #include "squeal/sq_cea.h"
 
@@ -55,16 +53,6 @@ static sq_cea_system *build(sq_ctx *ctx, int order, int nr, int nt, double arc, 
     return sys;
 }
 
-static void spmv(const cholmod_sparse *A, const double *x, double *y)
-{
-    const int *Ap = A->p, *Ai = A->i;
-    const double *Ax = A->x;
-    memset(y, 0, A->nrow * sizeof *y);
-    for (size_t j = 0; j < A->ncol; j++)
-        for (int k = Ap[j]; k < Ap[j + 1]; k++)
-            y[Ai[k]] += Ax[k] * x[j];
-}
-
 /* Move the outer pad (z > h) up by delta: the gap opens over the patch. */
 static void resultants(sq_ctx *ctx)
 {
@@ -81,7 +69,7 @@ static void resultants(sq_ctx *ctx)
     /* The pad covers 4 of 36 elements (40 deg) between the mesh lines r = 0.089, 0.133. */
     double r1 = 0.089, r2 = 0.133, dth = 40 * PI / 180;
     double area = 0.5 * dth * (r2 * r2 - r1 * r1), rmom = dth * (r2 * r2 * r2 - r1 * r1 * r1) / 3;
-    spmv(sys->K, u, f);
+    sq_sparse_mul(ctx, sys->K, u, f);
     double fz_pad = 0, fz_disc = 0;
     for (size_t a = 0; a < sys->nnodes; a++) {
         int e = sys->dof_of[3 * a + 2];
@@ -99,7 +87,7 @@ static void resultants(sq_ctx *ctx)
     /* friction: the pad's tangential force, mu k_n dA per unit gap along +e_theta (ccw);
      * its moment about the axis is k_n delta int r dA (opening the gap on the outer pad
      * lowers the normal force: F u is the negative of the force change). */
-    spmv(sys->F, u, f);
+    sq_sparse_mul(ctx, sys->F, u, f);
     double mz_pad = 0, mz_disc = 0;
     for (size_t a = 0; a < sys->nnodes; a++) {
         int ex = sys->dof_of[3 * a], ey = sys->dof_of[3 * a + 1];

@@ -9,8 +9,6 @@
 #include <cblas.h>
 #include <omp.h>
 
-#include <cholmod.h>
-
 #include "squeal/sq_sparse.h"
 #include "squeal/sq_fem.h"
 #include "sq_test.h"
@@ -36,24 +34,21 @@ static sq_status solve(sq_ctx *ctx, const sq_mesh_rotor *m, int path, double *f)
             s = SQ_ERR_LIBRARY; /* counted as a failure below */
         sq_fem_modes_free(&r);
     } else {
-        cholmod_common cc;
-        cholmod_start(&cc);
         sq_fem_system sys;
         sq_sparse_eigen_result er;
         memset(&er, 0, sizeof er);
-        s = sq_fem_assemble(ctx, &mesh, &m->disc.material, &cc, &sys);
+        s = sq_fem_assemble(ctx, &mesh, &m->disc.material, &sys);
         if (s == SQ_OK) {
             sq_sparse_eigen_options eo;
             sq_sparse_eigen_defaults(&eo);
             eo.count = 3;
             eo.method = SQ_SPARSE_EIGEN_ARPACK;
-            s = sq_sparse_eigen_solve(ctx, sys.K, sys.M, &cc, &eo, &er);
+            s = sq_sparse_eigen_solve(ctx, sys.K, sys.M, &eo, &er);
         }
         for (size_t i = 0; s == SQ_OK && i < 3; i++)
             f[i] = sqrt(er.omega2[i]);
         sq_sparse_eigen_result_free(&er);
-        sq_fem_system_free(&sys, &cc);
-        cholmod_finish(&cc);
+        sq_fem_system_free(&sys);
     }
     sq_mesh_free(&mesh);
     return s;

@@ -10,8 +10,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <cholmod.h>
-
 #include "squeal/sq_sparse.h"
 #include "squeal/sq_fem.h"
 #include "sq_test.h"
@@ -32,6 +30,24 @@ static void parallelepiped(int nn, double *xyz)
             for (int k = 0; k < 3; k++)
                 xyz[3 * a + l] += A[l][k] * (NAT[a][k] + 1) / 2.0;
         }
+}
+
+/* The nonzero entries of a dense column-major n x n matrix, every entry stored. */
+static sq_sparse *dense_to_sparse(sq_ctx *ctx, int n, const double *A)
+{
+    int *ri = malloc(sizeof(int) * (size_t)(n * n)), *ci = malloc(sizeof(int) * (size_t)(n * n));
+    double *x = malloc(sizeof(double) * (size_t)(n * n));
+    size_t nz = 0;
+    for (int j = 0; j < n; j++)
+        for (int i = 0; i < n; i++)
+            if (A[i + j * n] != 0)
+                ri[nz] = i, ci[nz] = j, x[nz++] = A[i + j * n];
+    sq_sparse *S = NULL;
+    sq_sparse_from_triplets(ctx, (size_t)n, (size_t)n, nz, ri, ci, x, SQ_SPARSE_GENERAL, &S);
+    free(ri);
+    free(ci);
+    free(x);
+    return S;
 }
 
 static const sq_material STEEL = {2.1e11, 0.3, 7850};
@@ -72,19 +88,13 @@ static void single_element(int nn)
     SQ_CHECK_REL(mp, STEEL.density * V, 1e-12, "parallelepiped mass rho |det A|");
     SQ_CHECK(msum > mp, "moving a corner outwards adds mass");
     /* Rigid-body modes of the distorted element: dense generalized eigenproblem. */
-    cholmod_common c;
-    cholmod_start(&c);
-    cholmod_dense Kd = {(size_t)nd, (size_t)nd, (size_t)nd * nd, (size_t)nd, Ke, NULL,
-                        CHOLMOD_REAL, CHOLMOD_DOUBLE};
-    cholmod_dense Md = Kd;
-    Md.x = Me;
-    cholmod_sparse *K = cholmod_dense_to_sparse(&Kd, 1, &c), *M = cholmod_dense_to_sparse(&Md, 1, &c);
+    sq_sparse *K = dense_to_sparse(ctx, nd, Ke), *M = dense_to_sparse(ctx, nd, Me);
     sq_sparse_eigen_options opt;
     sq_sparse_eigen_defaults(&opt);
     opt.count = (size_t)nd;
     opt.method = SQ_SPARSE_EIGEN_DENSE;
     sq_sparse_eigen_result r;
-    SQ_CHECK_STATUS(sq_sparse_eigen_solve(ctx, K, M, &c, &opt, &r), SQ_OK, ctx);
+    SQ_CHECK_STATUS(sq_sparse_eigen_solve(ctx, K, M, &opt, &r), SQ_OK, ctx);
     double lmax = r.omega2[r.count - 1];
     int zeros = 0;
     for (size_t k = 0; k < r.count; k++)
@@ -92,9 +102,8 @@ static void single_element(int nn)
     SQ_CHECK(zeros == 6, "exactly six rigid-body modes");
     SQ_CHECK(r.omega2[6] > 1e-4 * lmax, "the seventh mode deforms the element");
     sq_sparse_eigen_result_free(&r);
-    cholmod_free_sparse(&K, &c);
-    cholmod_free_sparse(&M, &c);
-    cholmod_finish(&c);
+    sq_sparse_free(K);
+    sq_sparse_free(M);
     /* A degenerate element is refused. */
     for (int a = 0; a < nn; a++)
         xyz[3 * a + 2] = 0;
@@ -160,21 +169,16 @@ static void patch(int order)
                     m.conn[e * npe + a] = id[(i * L + j) * L + k];
                 }
     sq_ctx *ctx = sq_ctx_create();
-    cholmod_common c;
-    cholmod_start(&c);
     sq_fem_system sys;
-    SQ_CHECK_STATUS(sq_fem_assemble(ctx, &m, &STEEL, &c, &sys), SQ_OK, ctx);
+    SQ_CHECK_STATUS(sq_fem_assemble(ctx, &m, &STEEL, &sys), SQ_OK, ctx);
     /* u = G x + u0 with a general (non-symmetric) gradient. */
     static const double G[3][3] = {{1e-3, 2e-4, -3e-4}, {-1e-4, -5e-4, 4e-4}, {6e-4, 1e-4, 2e-4}};
-    cholmod_dense *U = cholmod_zeros(sys.ndof, 1, CHOLMOD_REAL, &c);
-    cholmod_dense *F = cholmod_zeros(sys.ndof, 1, CHOLMOD_REAL, &c);
-    double *u = U->x, *f = F->x;
+    double *u = calloc(sys.ndof, sizeof *u), *f = calloc(sys.ndof, sizeof *f);
     for (size_t n = 0; n < nn; n++)
         for (int l = 0; l < 3; l++)
             u[sys.dof[3 * n + l]] = 1e-5 * (l + 1) + G[l][0] * xyz[3 * n] +
                                     G[l][1] * xyz[3 * n + 1] + G[l][2] * xyz[3 * n + 2];
-    double one[2] = {1, 0}, zero[2] = {0, 0};
-    cholmod_sdmult(sys.K, 0, one, zero, U, F, &c);
+    sq_sparse_mul(ctx, sys.K, u, f);
     double fmax = 0, fint = 0, energy = 0;
     for (size_t n = 0; n < nn; n++) {
         int interior = 1;
@@ -203,19 +207,18 @@ static void patch(int order)
     SQ_CHECK_REL(energy, 0.5 * (lam * tr * tr + 2 * mu * ee), 1e-11,
                  "constant-strain energy of the unit cube");
     /* The assembled mass sums to rho V in each direction. */
-    cholmod_dense *ONE = cholmod_zeros(sys.ndof, 1, CHOLMOD_REAL, &c);
+    double *ONE = calloc(sys.ndof, sizeof *ONE);
     for (size_t n = 0; n < nn; n++)
-        ((double *)ONE->x)[sys.dof[3 * n]] = 1;
-    cholmod_sdmult(sys.M, 0, one, zero, ONE, F, &c);
+        ONE[sys.dof[3 * n]] = 1;
+    sq_sparse_mul(ctx, sys.M, ONE, f);
     double mtot = 0;
     for (size_t n = 0; n < nn; n++)
         mtot += f[sys.dof[3 * n]];
     SQ_CHECK_REL(mtot, STEEL.density, 1e-12, "mass of the unit cube");
-    cholmod_free_dense(&U, &c);
-    cholmod_free_dense(&F, &c);
-    cholmod_free_dense(&ONE, &c);
-    sq_fem_system_free(&sys, &c);
-    cholmod_finish(&c);
+    free(u);
+    free(f);
+    free(ONE);
+    sq_fem_system_free(&sys);
     sq_ctx_free(ctx);
     sq_mesh_free(&m);
     free(id);

@@ -6,9 +6,8 @@
  * rotor has six rigid-body modes at zero frequency. */
 // modules: fem
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
-
-#include <cholmod.h>
 
 #include "squeal/sq_fem.h"
 #include "sq_test.h"
@@ -17,26 +16,21 @@
 
 static double mesh_mass(sq_ctx *ctx, const sq_mesh *mesh, const sq_material *mat)
 {
-    cholmod_common c;
-    cholmod_start(&c);
     sq_fem_system sys;
     double total = 0;
-    if (sq_fem_assemble(ctx, mesh, mat, &c, &sys) == SQ_OK) {
-        cholmod_dense *one = cholmod_zeros(sys.ndof, 1, CHOLMOD_REAL, &c);
-        cholmod_dense *y = cholmod_zeros(sys.ndof, 1, CHOLMOD_REAL, &c);
+    if (sq_fem_assemble(ctx, mesh, mat, &sys) == SQ_OK) {
+        double *one = calloc(sys.ndof, sizeof *one), *y = calloc(sys.ndof, sizeof *y);
         for (size_t n = 0; n < mesh->nnodes; n++)
             if (sys.dof[3 * n] >= 0)
-                ((double *)one->x)[sys.dof[3 * n]] = 1;
-        double a[2] = {1, 0}, b[2] = {0, 0};
-        cholmod_sdmult(sys.M, 0, a, b, one, y, &c);
+                one[sys.dof[3 * n]] = 1;
+        sq_sparse_mul(ctx, sys.M, one, y);
         for (size_t n = 0; n < mesh->nnodes; n++)
             if (sys.dof[3 * n] >= 0)
-                total += ((double *)y->x)[sys.dof[3 * n]];
-        cholmod_free_dense(&one, &c);
-        cholmod_free_dense(&y, &c);
+                total += y[sys.dof[3 * n]];
+        free(one);
+        free(y);
     }
-    sq_fem_system_free(&sys, &c);
-    cholmod_finish(&c);
+    sq_fem_system_free(&sys);
     return total;
 }
 

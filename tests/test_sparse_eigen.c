@@ -7,8 +7,6 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include <cholmod.h>
-
 #include "squeal/sq_sparse.h"
 #include "sq_test.h"
 
@@ -17,11 +15,12 @@
 /* Bar of N nodes on unit length elements h: stiffness (EA/h)[1 -1; -1 1], mass
  * (rho A h / 6)[2 1; 1 2] with E = A = rho = 1.  fixed: drop the two end nodes (N interior
  * nodes).  stype 1 = upper, -1 = lower, 0 = full. */
-static void bar(cholmod_common *cc, size_t N, int fixed, int stype, double h,
-                cholmod_sparse **K, cholmod_sparse **M)
+static void bar(sq_ctx *ctx, size_t N, int fixed, int stype, double h, sq_sparse **K,
+                sq_sparse **M)
 {
-    cholmod_triplet *tk = cholmod_allocate_triplet(N, N, 4 * N + 4, stype, CHOLMOD_REAL, cc);
-    cholmod_triplet *tm = cholmod_allocate_triplet(N, N, 4 * N + 4, stype, CHOLMOD_REAL, cc);
+    size_t cap = 4 * N + 4, nk = 0;
+    int *ti = malloc(cap * sizeof *ti), *tj = malloc(cap * sizeof *tj);
+    double *tk = malloc(cap * sizeof *tk), *tm = malloc(cap * sizeof *tm);
     size_t nel = fixed ? N + 1 : N - 1;
     for (size_t e = 0; e < nel; e++) {
         long a = fixed ? (long)e - 1 : (long)e, b = a + 1; /* node numbers, -1/N dropped */
@@ -35,17 +34,15 @@ static void bar(cholmod_common *cc, size_t N, int fixed, int stype, double h,
                     continue;
                 if ((stype > 0 && i > j) || (stype < 0 && i < j))
                     continue;
-                int *ti = tk->i, *tj = tk->j;
-                double *tx = tk->x;
-                ti[tk->nnz] = (int)i, tj[tk->nnz] = (int)j, tx[tk->nnz++] = ke[p][q];
-                ti = tm->i, tj = tm->j, tx = tm->x;
-                ti[tm->nnz] = (int)i, tj[tm->nnz] = (int)j, tx[tm->nnz++] = me[p][q];
+                ti[nk] = (int)i, tj[nk] = (int)j, tk[nk] = ke[p][q], tm[nk++] = me[p][q];
             }
     }
-    *K = cholmod_triplet_to_sparse(tk, 0, cc);
-    *M = cholmod_triplet_to_sparse(tm, 0, cc);
-    cholmod_free_triplet(&tk, cc);
-    cholmod_free_triplet(&tm, cc);
+    sq_sparse_from_triplets(ctx, N, N, nk, ti, tj, tk, (sq_sparse_storage)stype, K);
+    sq_sparse_from_triplets(ctx, N, N, nk, ti, tj, tm, (sq_sparse_storage)stype, M);
+    free(ti);
+    free(tj);
+    free(tk);
+    free(tm);
 }
 
 static double exact(size_t k, size_t N, int fixed, double h)
@@ -54,18 +51,18 @@ static double exact(size_t k, size_t N, int fixed, double h)
     return 6 / (h * h) * (1 - cos(t)) / (2 + cos(t));
 }
 
-static void check_lowest(cholmod_common *cc, sq_ctx *ctx, size_t N, int fixed, int stype,
+static void check_lowest(sq_ctx *ctx, size_t N, int fixed, int stype,
                          sq_sparse_eigen_method method, size_t count)
 {
     double h = 1.0 / (double)(fixed ? N + 1 : N - 1);
-    cholmod_sparse *K, *M;
-    bar(cc, N, fixed, stype, h, &K, &M);
+    sq_sparse *K, *M;
+    bar(ctx, N, fixed, stype, h, &K, &M);
     sq_sparse_eigen_options opt;
     sq_sparse_eigen_defaults(&opt);
     opt.count = count;
     opt.method = method;
     sq_sparse_eigen_result r;
-    SQ_CHECK_STATUS(sq_sparse_eigen_solve(ctx, K, M, cc, &opt, &r), SQ_OK, ctx);
+    SQ_CHECK_STATUS(sq_sparse_eigen_solve(ctx, K, M, &opt, &r), SQ_OK, ctx);
     SQ_CHECK(r.count == count && r.converged == count, "all requested pairs");
     for (size_t k = 0; k < r.count; k++) {
         double want = exact(k, N, fixed, h);
@@ -78,77 +75,73 @@ static void check_lowest(cholmod_common *cc, sq_ctx *ctx, size_t N, int fixed, i
     /* M-orthonormality: x_0' M x_0 = 1 and x_0' M x_1 = 0 (definition). */
     if (r.count >= 2) {
         double *x0 = r.vectors, *x1 = r.vectors + N;
-        double one[2] = {1, 0}, zero[2] = {0, 0};
-        cholmod_dense *X = cholmod_allocate_dense(N, 1, N, CHOLMOD_REAL, cc);
-        cholmod_dense *Y = cholmod_allocate_dense(N, 1, N, CHOLMOD_REAL, cc);
+        double *X = malloc(N * sizeof *X), *Y = malloc(N * sizeof *Y);
         for (size_t i = 0; i < N; i++)
-            ((double *)X->x)[i] = x0[i];
-        cholmod_sdmult(M, 0, one, zero, X, Y, cc);
+            X[i] = x0[i];
+        sq_sparse_mul(ctx, M, X, Y);
         double m00 = 0, m01 = 0;
         for (size_t i = 0; i < N; i++) {
-            m00 += x0[i] * ((double *)Y->x)[i];
-            m01 += x1[i] * ((double *)Y->x)[i];
+            m00 += x0[i] * Y[i];
+            m01 += x1[i] * Y[i];
         }
         SQ_CHECK_REL(m00, 1, 1e-10, "M-normalised vectors");
         SQ_CHECK_ABS(m01, 0, 1e-9, "M-orthogonal vectors");
-        cholmod_free_dense(&X, cc);
-        cholmod_free_dense(&Y, cc);
+        free(X);
+        free(Y);
     }
     sq_sparse_eigen_result_free(&r);
-    cholmod_free_sparse(&K, cc);
-    cholmod_free_sparse(&M, cc);
+    sq_sparse_free(K);
+    sq_sparse_free(M);
 }
 
 int main(void)
 {
-    cholmod_common c;
-    cholmod_start(&c);
     sq_ctx *ctx = sq_ctx_create();
 
     /* ARPACK shift-invert on a supernodal LL' factorisation, every storage form. */
-    check_lowest(&c, ctx, 2000, 1, 1, SQ_SPARSE_EIGEN_ARPACK, 12);
-    check_lowest(&c, ctx, 2000, 1, -1, SQ_SPARSE_EIGEN_ARPACK, 12);
-    check_lowest(&c, ctx, 600, 1, 0, SQ_SPARSE_EIGEN_AUTO, 8);
+    check_lowest(ctx, 2000, 1, 1, SQ_SPARSE_EIGEN_ARPACK, 12);
+    check_lowest(ctx, 2000, 1, -1, SQ_SPARSE_EIGEN_ARPACK, 12);
+    check_lowest(ctx, 600, 1, 0, SQ_SPARSE_EIGEN_AUTO, 8);
     /* Free-free: singular K, automatic negative shift, one zero eigenvalue. */
-    check_lowest(&c, ctx, 1500, 0, 1, SQ_SPARSE_EIGEN_ARPACK, 6);
+    check_lowest(ctx, 1500, 0, 1, SQ_SPARSE_EIGEN_ARPACK, 6);
     /* The dense path, including every eigenvalue of a small problem. */
-    check_lowest(&c, ctx, 60, 1, 1, SQ_SPARSE_EIGEN_DENSE, 60);
-    check_lowest(&c, ctx, 60, 0, -1, SQ_SPARSE_EIGEN_AUTO, 10);
+    check_lowest(ctx, 60, 1, 1, SQ_SPARSE_EIGEN_DENSE, 60);
+    check_lowest(ctx, 60, 0, -1, SQ_SPARSE_EIGEN_AUTO, 10);
 
     /* A shift inside the spectrum (indefinite K - sigma M, LDL'): the six nearest pairs. */
     {
         size_t N = 2000;
         double h = 1.0 / (double)(N + 1);
-        cholmod_sparse *K, *M;
-        bar(&c, N, 1, 1, h, &K, &M);
+        sq_sparse *K, *M;
+        bar(ctx, N, 1, 1, h, &K, &M);
         sq_sparse_eigen_options opt;
         sq_sparse_eigen_defaults(&opt);
         opt.method = SQ_SPARSE_EIGEN_ARPACK;
         opt.count = 6;
         opt.sigma = 0.5 * (exact(100, N, 1, h) + exact(101, N, 1, h));
         sq_sparse_eigen_result r;
-        SQ_CHECK_STATUS(sq_sparse_eigen_solve(ctx, K, M, &c, &opt, &r), SQ_OK, ctx);
+        SQ_CHECK_STATUS(sq_sparse_eigen_solve(ctx, K, M, &opt, &r), SQ_OK, ctx);
         SQ_CHECK(r.count == 6, "six pairs");
         for (size_t k = 0; k < r.count; k++)
             SQ_CHECK_REL(r.omega2[k], exact(98 + k, N, 1, h), 1e-9, "closed-form bar spectrum");
         sq_sparse_eigen_result_free(&r);
-        cholmod_free_sparse(&K, &c);
-        cholmod_free_sparse(&M, &c);
+        sq_sparse_free(K);
+        sq_sparse_free(M);
     }
 
     /* Band mode: every lambda in [f(lo), f(hi)]; the count follows from the closed form. */
     for (int method = SQ_SPARSE_EIGEN_ARPACK; method <= SQ_SPARSE_EIGEN_DENSE; method++) {
         size_t N = method == SQ_SPARSE_EIGEN_ARPACK ? 1200 : 200;
         double h = 1.0 / (double)(N + 1);
-        cholmod_sparse *K, *M;
-        bar(&c, N, 1, 1, h, &K, &M);
+        sq_sparse *K, *M;
+        bar(ctx, N, 1, 1, h, &K, &M);
         sq_sparse_eigen_options opt;
         sq_sparse_eigen_defaults(&opt);
         opt.method = (sq_sparse_eigen_method)method;
         opt.fmin_hz = sqrt(exact(4, N, 1, h)) / (2 * PI) * 0.999;  /* from the 5th */
         opt.fmax_hz = sqrt(exact(40, N, 1, h)) / (2 * PI) * 1.001; /* to the 41st */
         sq_sparse_eigen_result r;
-        SQ_CHECK_STATUS(sq_sparse_eigen_solve(ctx, K, M, &c, &opt, &r), SQ_OK, ctx);
+        SQ_CHECK_STATUS(sq_sparse_eigen_solve(ctx, K, M, &opt, &r), SQ_OK, ctx);
         SQ_CHECK(r.count == 37, "band holds modes 5..41 of the closed form");
         for (size_t k = 0; k < r.count; k++)
             SQ_CHECK_REL(r.omega2[k], exact(k + 4, N, 1, h), 1e-9, "closed-form bar spectrum");
@@ -157,15 +150,15 @@ int main(void)
         /* Bad input: more pairs than unknowns; a band upside down. */
         opt.fmax_hz = 0;
         opt.count = N + 1;
-        SQ_CHECK_STATUS(sq_sparse_eigen_solve(ctx, K, M, &c, &opt, &r), SQ_ERR_INPUT, ctx);
+        SQ_CHECK_STATUS(sq_sparse_eigen_solve(ctx, K, M, &opt, &r), SQ_ERR_INPUT, ctx);
         sq_sparse_eigen_result_free(&r);
         opt.count = 5;
         opt.fmin_hz = 10;
         opt.fmax_hz = 5;
-        SQ_CHECK_STATUS(sq_sparse_eigen_solve(ctx, K, M, &c, &opt, &r), SQ_ERR_INPUT, ctx);
+        SQ_CHECK_STATUS(sq_sparse_eigen_solve(ctx, K, M, &opt, &r), SQ_ERR_INPUT, ctx);
         sq_sparse_eigen_result_free(&r);
-        cholmod_free_sparse(&K, &c);
-        cholmod_free_sparse(&M, &c);
+        sq_sparse_free(K);
+        sq_sparse_free(M);
     }
 
     /* Non-convergence is reported with the converged count, never hidden (a shift above the
@@ -173,8 +166,8 @@ int main(void)
     {
         size_t N = 3000;
         double h = 1.0 / (double)(N + 1);
-        cholmod_sparse *K, *M;
-        bar(&c, N, 1, 1, h, &K, &M);
+        sq_sparse *K, *M;
+        bar(ctx, N, 1, 1, h, &K, &M);
         sq_sparse_eigen_options opt;
         sq_sparse_eigen_defaults(&opt);
         opt.method = SQ_SPARSE_EIGEN_ARPACK;
@@ -183,7 +176,7 @@ int main(void)
         opt.max_iterations = 1;
         opt.tol = 1e-15;
         sq_sparse_eigen_result r;
-        SQ_CHECK_STATUS(sq_sparse_eigen_solve(ctx, K, M, &c, &opt, &r), SQ_ERR_NOCONV, ctx);
+        SQ_CHECK_STATUS(sq_sparse_eigen_solve(ctx, K, M, &opt, &r), SQ_ERR_NOCONV, ctx);
         SQ_CHECK(r.converged < 20 && r.count == r.converged, "converged count reported");
         printf("non-convergence case: %zu of 20 converged\n", r.converged);
         for (size_t k = 0; k < r.count; k++)
@@ -194,10 +187,10 @@ int main(void)
         opt.method = SQ_SPARSE_EIGEN_ARPACK;
         opt.count = 3;
         opt.sigma = 0;
-        cholmod_free_sparse(&K, &c);
-        cholmod_free_sparse(&M, &c);
-        bar(&c, N, 0, 1, 1.0 / (double)(N - 1), &K, &M); /* free-free: K singular */
-        sq_status st = sq_sparse_eigen_solve(ctx, K, M, &c, &opt, &r);
+        sq_sparse_free(K);
+        sq_sparse_free(M);
+        bar(ctx, N, 0, 1, 1.0 / (double)(N - 1), &K, &M); /* free-free: K singular */
+        sq_status st = sq_sparse_eigen_solve(ctx, K, M, &opt, &r);
         /* Rounding may leave the zero pivot tiny but nonzero: then the rigid mode must come
          * out at lambda = 0 all the same. */
         if (st == SQ_OK)
@@ -205,11 +198,10 @@ int main(void)
         else
             SQ_CHECK_STATUS(st, SQ_ERR_SINGULAR, ctx);
         sq_sparse_eigen_result_free(&r);
-        cholmod_free_sparse(&K, &c);
-        cholmod_free_sparse(&M, &c);
+        sq_sparse_free(K);
+        sq_sparse_free(M);
     }
     sq_sparse_eigen_result_free(NULL);
     sq_ctx_free(ctx);
-    cholmod_finish(&c);
     SQ_TEST_DONE();
 }

@@ -8,29 +8,26 @@
 #include <stddef.h>
 
 #include "sq_core.h"
+#include "sq_mesh.h"
+#include "sq_sparse.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/* CHOLMOD types, declared here so that callers need not include cholmod.h. */
-struct cholmod_sparse_struct;
-struct cholmod_common_struct;
-
 /* ---- the linear system ---------------------------------------------------------------- */
 
-/* The matrices of M x'' + (C + mu G) x' + (K + mu F) x = 0, all real n x n CHOLMOD matrices
- * with int indices, stored unsymmetric (stype 0, both triangles), packed and sorted.  C, G
- * and F may be NULL (zero).  M must be symmetric positive definite; K should be symmetric
+/* The matrices of M x'' + (C + mu G) x' + (K + mu F) x = 0, all real n x n sparse matrices
+ * in general storage (SQ_SPARSE_GENERAL: both triangles), owned by the system.  C, G and F
+ * may be NULL (zero).  M must be symmetric positive definite; K should be symmetric
  * (the reduction basis uses its symmetric part, the projection uses K itself). */
 typedef struct {
     size_t n;              /* order (degrees of freedom) */
-    struct cholmod_sparse_struct *M; /* mass, kg */
-    struct cholmod_sparse_struct *K; /* stiffness (with contact and support springs), N/m */
-    struct cholmod_sparse_struct *C; /* viscous damping, N s/m, or NULL */
-    struct cholmod_sparse_struct *F; /* stiffness added per unit friction coefficient, N/m */
-    struct cholmod_sparse_struct *G; /* damping added per unit friction coefficient, N s/m */
-    struct cholmod_common_struct *cc; /* CHOLMOD workspace (owned) the matrices belong to */
+    sq_sparse *M;          /* mass, kg */
+    sq_sparse *K;          /* stiffness (with contact and support springs), N/m */
+    sq_sparse *C;          /* viscous damping, N s/m, or NULL */
+    sq_sparse *F;          /* stiffness added per unit friction coefficient, N/m */
+    sq_sparse *G;          /* damping added per unit friction coefficient, N s/m */
     /* Optional geometry for mode-shape output (3 DOFs per node, x y z order): */
     size_t nnodes;         /* 0 when the system has no geometry */
     double *coords;        /* 3 x nnodes, m */
@@ -40,11 +37,13 @@ typedef struct {
     int *dof_of;           /* 3 x nnodes: equation of each node's x, y, z DOF, -1 when fixed;
                               NULL means equation = 3 node + component */
     unsigned char *body;   /* nnodes: 0 disc, 1 inner pad, 2 outer pad (NULL: unknown) */
-    void *disc_mesh;       /* disc-pad model: the disc's sq_mesh (owned; its nodes are
-                              the first ones here), to classify the real modes; else NULL */
+    sq_mesh *disc_mesh;    /* disc-pad model: the disc's mesh (owned, freed with the system;
+                              its nodes are the first ones here), to classify the real
+                              modes; else NULL */
 } sq_cea_system;
 
-/* A zeroed system with CHOLMOD started (int interface). */
+/* A zeroed system (no matrices yet): set M, K (and C, F, G) to matrices the system then
+ * owns, and check it with sq_cea_system_check.  Free with sq_cea_system_free (NULL ok). */
 sq_status sq_cea_system_create(sq_ctx *ctx, sq_cea_system **out);
 void sq_cea_system_free(sq_cea_system *sys);
 
@@ -53,7 +52,7 @@ typedef struct {
     const char *mass, *stiffness, *damping, *friction_stiffness, *friction_damping;
 } sq_cea_matrix_files;
 
-/* Read the matrices with cholmod_read_sparse and validate them (files present, square, equal
+/* Read the matrices (sq_sparse_read) and validate them (files present, square, equal
  * sizes, finite entries, M symmetric positive definite).  SQ_ERR_INPUT / SQ_ERR_IO with the
  * file name in the detail. */
 sq_status sq_cea_read_matrices(sq_ctx *ctx, const sq_cea_matrix_files *files,

@@ -9,15 +9,11 @@
 #include "sq_core.h"
 #include "sq_mesh.h"
 #include "sq_model.h"
+#include "sq_sparse.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-/* CHOLMOD's matrix types (cholmod.h), declared so that users of this header that never touch
- * the assembled matrices need not see SuiteSparse (C11 allows the repeated typedef). */
-typedef struct cholmod_sparse_struct cholmod_sparse;
-typedef struct cholmod_common_struct cholmod_common;
 
 /* Element matrices of one hexahedron (8 or 20 nodes, xyz 3 * nn): stiffness and consistent
  * mass, each (3 nn) x (3 nn) column-major with DOF 3 a + i = node a, direction i, by full
@@ -29,12 +25,13 @@ sq_status sq_fem_element(sq_ctx *ctx, int nn, const double *xyz, const sq_materi
 typedef struct {
     size_t ndof;             /* free DOFs */
     int *dof;                /* 3 * nnodes: equation of (node, direction), -1 when fixed */
-    cholmod_sparse *K, *M;   /* N/m, kg */
+    sq_sparse *K, *M;        /* N/m, kg (storage SQ_SPARSE_UPPER) */
 } sq_fem_system;
 
+/* out is zeroed first; free it with sq_fem_system_free whatever the status. */
 sq_status sq_fem_assemble(sq_ctx *ctx, const sq_mesh *mesh, const sq_material *mat,
-                          cholmod_common *cc, sq_fem_system *out);
-void sq_fem_system_free(sq_fem_system *sys, cholmod_common *cc);
+                          sq_fem_system *out);
+void sq_fem_system_free(sq_fem_system *sys);
 
 typedef enum {
     SQ_FEM_OUT_OF_PLANE,

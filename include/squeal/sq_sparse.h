@@ -1,7 +1,8 @@
 /* sq_sparse.h: the sparse module: generalized symmetric sparse eigenproblems K x = lambda M x, the lowest modes
  * or a frequency band, by ARPACK shift-invert Lanczos (mode 3, Lehoucq, Sorensen and Yang,
  * ARPACK Users' Guide, SIAM 1998, sec. 3.2.3) on a CHOLMOD factorisation of K - sigma M,
- * with a dense LAPACK (dsygvd) path for small problems. */
+ * with a dense LAPACK (dsygvd) path for small problems; the sparse matrix type they take
+ * (built from triplets or read from Matrix Market) and a triplet assembler. */
 #ifndef SQ_SPARSE_H
 #define SQ_SPARSE_H
 
@@ -13,9 +14,53 @@
 extern "C" {
 #endif
 
-/* CHOLMOD's matrix types (cholmod.h), declared so that this header compiles alone. */
-typedef struct cholmod_sparse_struct cholmod_sparse;
-typedef struct cholmod_common_struct cholmod_common;
+/* ---- sparse matrices ------------------------------------------------------------------ */
+
+/* A real sparse matrix (compressed columns, int indices), opaque.  A symmetric matrix may
+ * keep one triangle only: its storage says which. */
+typedef struct sq_sparse sq_sparse;
+
+typedef enum {
+    SQ_SPARSE_LOWER = -1,  /* symmetric, the lower triangle stored */
+    SQ_SPARSE_GENERAL = 0, /* every entry stored (unsymmetric, or symmetric in full) */
+    SQ_SPARSE_UPPER = 1    /* symmetric, the upper triangle stored */
+} sq_sparse_storage;
+
+/* An nrow x ncol matrix from nnz triplets (row[k], col[k], x[k]) (0-based), duplicates
+ * summed.  With a triangular storage, an entry in the other triangle counts as its mirror
+ * image.  SQ_ERR_INPUT (an index out of range), SQ_ERR_NOMEM. */
+sq_status sq_sparse_from_triplets(sq_ctx *ctx, size_t nrow, size_t ncol, size_t nnz,
+                                  const int *row, const int *col, const double *x,
+                                  sq_sparse_storage storage, sq_sparse **out);
+/* A real Matrix Market (coordinate or array) matrix from `path`, as stored there
+ * (a symmetric file keeps one triangle).  `what` names the matrix in messages ("mass
+ * matrix"; NULL: "matrix").  SQ_ERR_IO (cannot open), SQ_ERR_INPUT (not Matrix Market,
+ * pattern or complex), SQ_ERR_NOMEM. */
+sq_status sq_sparse_read(sq_ctx *ctx, const char *path, const char *what, sq_sparse **out);
+void sq_sparse_free(sq_sparse *A);
+
+size_t sq_sparse_rows(const sq_sparse *A);
+size_t sq_sparse_cols(const sq_sparse *A);
+size_t sq_sparse_nnz(const sq_sparse *A);        /* entries stored */
+sq_sparse_storage sq_sparse_storage_of(const sq_sparse *A);
+/* y = A x (x: cols, y: rows; a triangular storage acts as the whole symmetric matrix). */
+sq_status sq_sparse_mul(sq_ctx *ctx, const sq_sparse *A, const double *x, double *y);
+
+/* A matrix assembled from triplets added one by one (finite-element style): entries with a
+ * negative index (a constrained DOF) or a zero value are dropped, duplicates summed when
+ * the matrix is formed.  A failed allocation is remembered: add returns SQ_ERR_NOMEM then
+ * and so does every later add and sq_sparse_builder_finish. */
+typedef struct sq_sparse_builder sq_sparse_builder;
+
+sq_status sq_sparse_builder_create(sq_ctx *ctx, size_t nrow, size_t ncol,
+                                   sq_sparse_builder **out);
+sq_status sq_sparse_builder_add(sq_sparse_builder *b, long row, long col, double x);
+size_t sq_sparse_builder_count(const sq_sparse_builder *b); /* triplets kept */
+sq_status sq_sparse_builder_finish(sq_ctx *ctx, const sq_sparse_builder *b,
+                                   sq_sparse_storage storage, sq_sparse **out);
+void sq_sparse_builder_free(sq_sparse_builder *b);
+
+/* ---- eigensolvers --------------------------------------------------------------------- */
 
 /* Which algorithm sq_sparse_eigen_solve uses. */
 typedef enum {
@@ -51,22 +96,23 @@ typedef struct {
     size_t converged;  /* pairs ARPACK reported converged (= count on success) */
 } sq_sparse_eigen_result;
 
-/* Solve K x = lambda M x for symmetric K and positive definite M.  K and M are real
- * CHOLMOD matrices with int indices (cholmod_start, not cholmod_l_start), stored as upper
- * (stype > 0), lower (stype < 0) or full (stype = 0, both triangles, assumed symmetric)
- * and not modified.  cc's settings are restored on return; nothing is printed.
+/* Solve K x = lambda M x for symmetric K and positive definite M, square matrices of one
+ * order in any storage (a general one is taken as symmetric: both triangles stored), not
+ * modified.  Nothing is printed.
  * Errors: SQ_ERR_INPUT (shapes, types, count >= n), SQ_ERR_SINGULAR (K - sigma M cannot be
  * factorised), SQ_ERR_NOCONV (ARPACK stopped before every wanted pair converged: out holds
  * the `converged` pairs it has), SQ_ERR_LIBRARY, SQ_ERR_NOMEM.
  * out is zeroed first; free it with sq_sparse_eigen_result_free whatever the status. */
-sq_status sq_sparse_eigen_solve(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M, cholmod_common *cc,
-                         const sq_sparse_eigen_options *opt, sq_sparse_eigen_result *out);
+sq_status sq_sparse_eigen_solve(sq_ctx *ctx, const sq_sparse *K, const sq_sparse *M,
+                                const sq_sparse_eigen_options *opt,
+                                sq_sparse_eigen_result *out);
 void sq_sparse_eigen_result_free(sq_sparse_eigen_result *r);
 
 /* Process-wide: CHOLMOD's (SuiteSparse's) allocations of 4 MB and more are advised onto
  * transparent huge pages (Linux; elsewhere nothing changes).  Fewer page faults and TLB
- * misses in large factorisations; blocks are still malloc's.  Call once at program start,
- * before any CHOLMOD call (squeal's CLI does); never while CHOLMOD runs on another thread. */
+ * misses in large factorisations; blocks are still malloc's.  Idempotent and thread-safe
+ * (the swap happens once); call it at program start, before any CHOLMOD call (squeal's CLI
+ * does), since a block allocated before the swap is still freed by free(). */
 void sq_sparse_use_huge_pages(void);
 
 #ifdef __cplusplus

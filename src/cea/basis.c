@@ -73,16 +73,19 @@ static sq_status classify(sq_ctx *ctx, const sq_cea_system *sys, sq_cea_result *
 sq_status sq_cea_basis(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *opt,
                        sq_cea_result *r, double *proj[4])
 {
-    cholmod_common *cc = sys->cc;
+    cholmod_common common, *cc = &common;
+    sq_sparse_common_start(cc);
     size_t n = sys->n;
     /* The basis comes from the symmetric part (K + K')/2: friction lives in F, but a
      * user's K may carry round-off asymmetry. */
-    cholmod_sparse *Kt = cholmod_transpose(sys->K, 1, cc);
+    cholmod_sparse *Kt = cholmod_transpose(sys->K->A, 1, cc);
     double half[2] = {0.5, 0};
-    cholmod_sparse *Ks = Kt ? cholmod_add(sys->K, Kt, half, half, 1, 1, cc) : NULL;
+    cholmod_sparse *Ks = Kt ? cholmod_add(sys->K->A, Kt, half, half, 1, 1, cc) : NULL;
     cholmod_free_sparse(&Kt, cc);
-    if (!Ks)
+    if (!Ks) {
+        cholmod_finish(cc);
         return sq_error(ctx, SQ_ERR_NOMEM, "cea: out of memory forming the symmetric part of K");
+    }
     sq_sparse_eigen_options eo;
     sq_sparse_eigen_defaults(&eo);
     if (opt->basis_fmax_hz > 0) {
@@ -97,8 +100,9 @@ sq_status sq_cea_basis(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *op
         eo.count = opt->modes;
     }
     sq_sparse_eigen_result eig;
-    sq_status st = sq_sparse_eigen_solve(ctx, Ks, sys->M, cc, &eo, &eig);
+    sq_status st = sq_sparse_eigen_solve_cholmod(ctx, Ks, sys->M->A, cc, &eo, &eig);
     cholmod_free_sparse(&Ks, cc);
+    cholmod_finish(cc);
     if (st == SQ_OK && eig.count == 0)
         st = sq_error(ctx, SQ_ERR_INPUT, "cea: no real mode in the basis band (up to %g Hz)",
                       opt->basis_fmax_hz);
@@ -130,7 +134,8 @@ sq_status sq_cea_basis(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *op
         free(work);
         return SQ_ERR_NOMEM;
     }
-    const cholmod_sparse *mats[4] = {sys->K, sys->C, sys->F, sys->G};
+    const cholmod_sparse *mats[4] = {sq_sparse_cholmod(sys->K), sq_sparse_cholmod(sys->C),
+                                     sq_sparse_cholmod(sys->F), sq_sparse_cholmod(sys->G)};
     for (int m = 0; m < 4; m++)
         project(mats[m], r->basis, n, N, work, proj[m]);
     free(work);

@@ -4,8 +4,7 @@
 
 #include <complex.h>
 
-#include <cholmod.h>
-
+#include "sparse_shared.h"
 #include "squeal/sq_cea.h"
 
 /* Dense column-major Y = A X for a CHOLMOD matrix A (n x n, stype 0) and X n x k. */

@@ -9,67 +9,7 @@
 
 #include "cea_impl.h"
 
-/* ---- coordinate lists (COO) -------------------------------------------------------- */
-
-typedef struct {
-    size_t n, cap;
-    int *i, *j;
-    double *x;
-} coo;
-
-/* Grow one array of the list to nc entries of size bytes (sq_calloc, so the failing-allocator
- * test reaches it); the old array is kept on failure. */
-static int coo_grow(sq_ctx *ctx, void **a, size_t n, size_t nc, size_t size)
-{
-    void *b = sq_calloc(ctx, nc, size);
-    if (!b)
-        return 0;
-    if (n)
-        memcpy(b, *a, n * size);
-    free(*a);
-    *a = b;
-    return 1;
-}
-
-static int coo_push(sq_ctx *ctx, coo *c, long i, long j, double x)
-{
-    if (i < 0 || j < 0 || x == 0)
-        return 1; /* a fixed DOF (-1) takes no entry */
-    if (c->n == c->cap) {
-        size_t nc = c->cap ? 2 * c->cap : 4096;
-        if (!coo_grow(ctx, (void **)&c->i, c->n, nc, sizeof *c->i) ||
-            !coo_grow(ctx, (void **)&c->j, c->n, nc, sizeof *c->j) ||
-            !coo_grow(ctx, (void **)&c->x, c->n, nc, sizeof *c->x))
-            return 0;
-        c->cap = nc;
-    }
-    c->i[c->n] = (int)i;
-    c->j[c->n] = (int)j;
-    c->x[c->n++] = x;
-    return 1;
-}
-
-static void coo_free(coo *c)
-{
-    free(c->i);
-    free(c->j);
-    free(c->x);
-}
-
-/* n x n CSC (stype 0) of the list, duplicates summed. */
-static cholmod_sparse *coo_matrix(const coo *c, size_t n, cholmod_common *cc)
-{
-    cholmod_triplet *T = cholmod_allocate_triplet(n, n, c->n ? c->n : 1, 0, CHOLMOD_REAL, cc);
-    if (!T)
-        return NULL;
-    memcpy(T->i, c->i, c->n * sizeof(int));
-    memcpy(T->j, c->j, c->n * sizeof(int));
-    memcpy(T->x, c->x, c->n * sizeof(double));
-    T->nnz = c->n;
-    cholmod_sparse *A = cholmod_triplet_to_sparse(T, c->n, cc);
-    cholmod_free_triplet(&T, cc);
-    return A;
-}
+/* ---- matrices ---------------------------------------------------------------------- */
 
 /* A (m x m, any stype) as a full n x n matrix (n >= m) with A in the leading block. */
 static cholmod_sparse *embed(cholmod_sparse *A, size_t n, cholmod_common *cc)
@@ -284,18 +224,15 @@ static sq_status pad_mesh_build(sq_ctx *ctx, const sq_mesh *dm, const sq_disc *d
 /* ---- assembly ---------------------------------------------------------------------- */
 
 typedef struct {
-    sq_ctx *ctx;         /* for the lists' allocations */
-    coo K, M, C, F;
+    sq_sparse_builder *K, *M, *C, *F; /* the pads' terms (a failure shows at the end) */
     const sq_mesh *dm;
     const int *ddof;     /* disc equations (3 per node, -1 fixed) */
     int q;
-    int ok;              /* 0 after an allocation failure */
 } builder;
 
-static void push(builder *b, coo *c, long i, long j, double x)
+static void push(sq_sparse_builder *c, long i, long j, double x)
 {
-    if (!coo_push(b->ctx, c, i, j, x))
-        b->ok = 0;
+    (void)sq_sparse_builder_add(c, i, j, x); /* a failure is remembered by the builder */
 }
 
 /* Unit vectors e_theta and e_r at a point. */
@@ -317,8 +254,8 @@ static void ground_face(builder *b, int nf, const long *eq, const double *S,
                     double dd = dir[a][c] * dir[bb][c2] * S[a + bb * nf];
                     if (dd == 0)
                         continue;
-                    push(b, &b->K, eq[3 * a + c], eq[3 * bb + c2], k_area * dd);
-                    push(b, &b->C, eq[3 * a + c], eq[3 * bb + c2], c_area * dd);
+                    push(b->K, eq[3 * a + c], eq[3 * bb + c2], k_area * dd);
+                    push(b->C, eq[3 * a + c], eq[3 * bb + c2], c_area * dd);
                 }
 }
 
@@ -367,25 +304,25 @@ static void contact(builder *b, const sq_cea_discpad *m, const sq_cea_pad *pad,
                     long pza = peq[3 * a + 2], pzb = peq[3 * bb + 2];
                     long dza = deq[3 * a + 2], dzb = deq[3 * bb + 2];
                     /* normal penalty on the gap (u_disc - u_pad) . n */
-                    push(b, &b->K, pza, pzb, kn * s);
-                    push(b, &b->K, pza, dzb, -kn * s);
-                    push(b, &b->K, dza, pzb, -kn * s);
-                    push(b, &b->K, dza, dzb, kn * s);
+                    push(b->K, pza, pzb, kn * s);
+                    push(b->K, pza, dzb, -kn * s);
+                    push(b->K, dza, pzb, -kn * s);
+                    push(b->K, dza, dzb, kn * s);
                     for (int c = 0; c < 2; c++) {
                         /* friction: mu times the normal traction change, along +t on the
                          * pad and -t on the disc (the K_f1 of mu K_f1) */
                         double f = kn * s * t[a][c] * side;
-                        push(b, &b->F, peq[3 * a + c], pzb, f);
-                        push(b, &b->F, peq[3 * a + c], dzb, -f);
-                        push(b, &b->F, deq[3 * a + c], dzb, f);
-                        push(b, &b->F, deq[3 * a + c], pzb, -f);
+                        push(b->F, peq[3 * a + c], pzb, f);
+                        push(b->F, peq[3 * a + c], dzb, -f);
+                        push(b->F, deq[3 * a + c], dzb, f);
+                        push(b->F, deq[3 * a + c], pzb, -f);
                         /* friction slope: p0 dmu/dv times the sliding-speed change */
                         for (int c2 = 0; c2 < 2 && cs != 0; c2++) {
                             double g = cs * s * t[a][c] * t[bb][c2];
-                            push(b, &b->C, peq[3 * a + c], peq[3 * bb + c2], g);
-                            push(b, &b->C, peq[3 * a + c], deq[3 * bb + c2], -g);
-                            push(b, &b->C, deq[3 * a + c], deq[3 * bb + c2], g);
-                            push(b, &b->C, deq[3 * a + c], peq[3 * bb + c2], -g);
+                            push(b->C, peq[3 * a + c], peq[3 * bb + c2], g);
+                            push(b->C, peq[3 * a + c], deq[3 * bb + c2], -g);
+                            push(b->C, deq[3 * a + c], deq[3 * bb + c2], g);
+                            push(b->C, deq[3 * a + c], peq[3 * bb + c2], -g);
                         }
                     }
                 }
@@ -471,8 +408,8 @@ static sq_status pad_elements(sq_ctx *ctx, builder *b, const sq_cea_discpad *m,
         for (int r = 0; st == SQ_OK && r < nd; r++)
             for (int c = 0; c < nd; c++) {
                 long gi = p->base + 3 * cn[r / 3] + r % 3, gj = p->base + 3 * cn[c / 3] + c % 3;
-                push(b, &b->K, gi, gj, Ke[r + c * nd]);
-                push(b, &b->M, gi, gj, Me[r + c * nd]);
+                push(b->K, gi, gj, Ke[r + c * nd]);
+                push(b->M, gi, gj, Me[r + c * nd]);
             }
     }
     free(Ke);
@@ -515,6 +452,52 @@ static sq_status geometry(sq_ctx *ctx, sq_cea_system *sys, const sq_mesh *dm,
     return SQ_OK;
 }
 
+/* The system's matrices: the disc's (fem, upper) embedded in the whole model's order plus
+ * the pads' triplets; stype 0, packed, sorted as sq_cea_system wants. */
+static sq_status system_matrices(sq_ctx *ctx, const sq_fem_system *fs, const builder *b,
+                                 size_t ntot, sq_cea_system *sys)
+{
+    sq_sparse *Kp = NULL, *Mp = NULL;
+    sq_status st = sq_sparse_builder_finish(ctx, b->K, SQ_SPARSE_GENERAL, &Kp);
+    if (st == SQ_OK)
+        st = sq_sparse_builder_finish(ctx, b->M, SQ_SPARSE_GENERAL, &Mp);
+    if (st == SQ_OK)
+        st = sq_sparse_builder_finish(ctx, b->F, SQ_SPARSE_GENERAL, &sys->F);
+    if (st == SQ_OK && sq_sparse_builder_count(b->C))
+        st = sq_sparse_builder_finish(ctx, b->C, SQ_SPARSE_GENERAL, &sys->C);
+    if (st != SQ_OK) {
+        sq_sparse_free(Kp);
+        sq_sparse_free(Mp);
+        return sq_error(ctx, SQ_ERR_NOMEM, "cea: out of memory assembling the pads");
+    }
+    cholmod_common common, *cc = &common;
+    sq_sparse_common_start(cc);
+    double one[2] = {1, 0};
+    cholmod_sparse *Kd = embed(fs->K->A, ntot, cc), *Md = embed(fs->M->A, ntot, cc);
+    cholmod_sparse *K = Kd ? cholmod_add(Kd, Kp->A, one, one, 1, 1, cc) : NULL;
+    cholmod_sparse *M = Md ? cholmod_add(Md, Mp->A, one, one, 1, 1, cc) : NULL;
+    cholmod_free_sparse(&Kd, cc);
+    cholmod_free_sparse(&Md, cc);
+    sq_sparse_free(Kp);
+    sq_sparse_free(Mp);
+    if (K && M) {
+        cholmod_sort(K, cc);
+        cholmod_sort(M, cc);
+        cholmod_sort(sys->F->A, cc);
+        if (sys->C)
+            cholmod_sort(sys->C->A, cc);
+    }
+    st = sq_sparse_wrap(ctx, &K, cc, &sys->K);
+    if (st == SQ_OK)
+        st = sq_sparse_wrap(ctx, &M, cc, &sys->M);
+    cholmod_free_sparse(&K, cc);
+    cholmod_free_sparse(&M, cc);
+    cholmod_finish(cc);
+    if (st != SQ_OK)
+        return sq_error(ctx, SQ_ERR_NOMEM, "cea: out of memory forming the system matrices");
+    return SQ_OK;
+}
+
 sq_status sq_cea_discpad_build(sq_ctx *ctx, const sq_cea_discpad *m, sq_cea_system **out)
 {
     *out = NULL;
@@ -526,19 +509,16 @@ sq_status sq_cea_discpad_build(sq_ctx *ctx, const sq_cea_discpad *m, sq_cea_syst
     memset(pads, 0, sizeof pads);
     builder b;
     memset(&b, 0, sizeof b);
-    b.ctx = ctx;
-    b.ok = 1;
     int npads = 0;
     sq_status st = sq_cea_system_create(ctx, &sys);
     if (st != SQ_OK)
         return st;
-    cholmod_common *cc = sys->cc;
     st = sq_mesh_rotor_build(ctx, &m->disc, &dm);
     if (st != SQ_OK) {
         sq_cea_system_free(sys);
         return st;
     }
-    st = sq_fem_assemble(ctx, &dm, &m->disc.disc.material, cc, &fs);
+    st = sq_fem_assemble(ctx, &dm, &m->disc.disc.material, &fs);
     long ntot = st == SQ_OK ? (long)fs.ndof : 0;
     const sq_cea_pad *which[2];
     for (int s = 0; s < 2; s++)
@@ -555,6 +535,9 @@ sq_status sq_cea_discpad_build(sq_ctx *ctx, const sq_cea_discpad *m, sq_cea_syst
     b.dm = &dm;
     b.ddof = fs.dof;
     b.q = dm.order;
+    sq_sparse_builder **lists[4] = {&b.K, &b.M, &b.C, &b.F};
+    for (int i = 0; st == SQ_OK && i < 4; i++)
+        st = sq_sparse_builder_create(ctx, (size_t)ntot, (size_t)ntot, lists[i]);
     double area = 0;
     for (int i = 0; st == SQ_OK && i < npads; i++) {
         st = pad_elements(ctx, &b, m, &pads[i]);
@@ -565,36 +548,13 @@ sq_status sq_cea_discpad_build(sq_ctx *ctx, const sq_cea_discpad *m, sq_cea_syst
             supports(&b, m, &pads[i]);
         }
     }
-    if (st == SQ_OK && !b.ok)
-        st = sq_error(ctx, SQ_ERR_NOMEM, "cea: out of memory assembling the pads");
     if (st == SQ_OK) {
         sq_log(ctx, SQ_LOG_INFO, "cea: disc-pad model: %zu disc DOFs, %ld in all, contact "
                "area %.4g m^2", fs.ndof, ntot, area);
-        double one[2] = {1, 0};
-        cholmod_sparse *Kd = embed(fs.K, (size_t)ntot, cc), *Md = embed(fs.M, (size_t)ntot, cc);
-        cholmod_sparse *Kp = coo_matrix(&b.K, (size_t)ntot, cc);
-        cholmod_sparse *Mp = coo_matrix(&b.M, (size_t)ntot, cc);
-        if (Kd && Kp)
-            sys->K = cholmod_add(Kd, Kp, one, one, 1, 1, cc);
-        if (Md && Mp)
-            sys->M = cholmod_add(Md, Mp, one, one, 1, 1, cc);
-        sys->F = coo_matrix(&b.F, (size_t)ntot, cc);
-        sys->C = b.C.n ? coo_matrix(&b.C, (size_t)ntot, cc) : NULL;
-        cholmod_free_sparse(&Kd, cc);
-        cholmod_free_sparse(&Md, cc);
-        cholmod_free_sparse(&Kp, cc);
-        cholmod_free_sparse(&Mp, cc);
-        if (!sys->K || !sys->M || !sys->F || (b.C.n && !sys->C))
-            st = sq_error(ctx, SQ_ERR_NOMEM, "cea: out of memory forming the system matrices");
+        st = system_matrices(ctx, &fs, &b, (size_t)ntot, sys);
     }
-    if (st == SQ_OK) {
-        cholmod_sort(sys->K, cc);
-        cholmod_sort(sys->M, cc);
-        cholmod_sort(sys->F, cc);
-        if (sys->C)
-            cholmod_sort(sys->C, cc);
+    if (st == SQ_OK)
         st = geometry(ctx, sys, &dm, fs.dof, pads, which, npads);
-    }
     if (st == SQ_OK)
         st = sq_cea_system_check(ctx, sys);
     if (st == SQ_OK) {
@@ -607,13 +567,11 @@ sq_status sq_cea_discpad_build(sq_ctx *ctx, const sq_cea_discpad *m, sq_cea_syst
             st = SQ_ERR_NOMEM;
         }
     }
-    coo_free(&b.K);
-    coo_free(&b.M);
-    coo_free(&b.C);
-    coo_free(&b.F);
+    for (int i = 0; i < 4; i++)
+        sq_sparse_builder_free(*lists[i]);
     for (int i = 0; i < 2; i++)
         pad_mesh_free(&pads[i]);
-    sq_fem_system_free(&fs, cc);
+    sq_fem_system_free(&fs);
     sq_mesh_free(&dm);
     if (st != SQ_OK) {
         sq_cea_system_free(sys);

@@ -36,6 +36,7 @@ typedef struct {
     double sigma;
     double w0;                   /* velocity scale: the iteration runs on [a; b / w0] */
     cholmod_sparse *Q, *M, *DsM; /* Q = sigma^2 M + sigma D + S; DsM = D + sigma M */
+    cholmod_common cc;           /* Q's and DsM's */
     void *numeric;
     double *rhs, *tmp;
 } shift_invert;
@@ -89,17 +90,20 @@ static void balance(shift_invert *op, const cholmod_sparse *K)
 static sq_status setup(sq_ctx *ctx, sq_cea_system *sys, double mu, double sigma,
                        shift_invert *op)
 {
-    cholmod_common *cc = sys->cc;
     memset(op, 0, sizeof *op);
+    cholmod_common *cc = &op->cc;
+    sq_sparse_common_start(cc);
+    cholmod_sparse *K = sys->K->A, *M = sys->M->A, *F = sq_sparse_cholmod(sys->F);
+    cholmod_sparse *C = sq_sparse_cholmod(sys->C), *G = sq_sparse_cholmod(sys->G);
     op->n = sys->n;
     op->sigma = sigma;
     op->w0 = 1;
-    op->M = sys->M;
-    cholmod_sparse *S = sys->F ? add(sys->K, 1, sys->F, mu, cc) : add(sys->K, 1, NULL, 0, cc);
+    op->M = M;
+    cholmod_sparse *S = F ? add(K, 1, F, mu, cc) : add(K, 1, NULL, 0, cc);
     cholmod_sparse *D = NULL;
-    if (sys->C || sys->G)
-        D = add(sys->C, 1, sys->G, mu, cc);
-    cholmod_sparse *DsM = D ? add(D, 1, sys->M, sigma, cc) : add(NULL, 0, sys->M, sigma, cc);
+    if (C || G)
+        D = add(C, 1, G, mu, cc);
+    cholmod_sparse *DsM = D ? add(D, 1, M, sigma, cc) : add(NULL, 0, M, sigma, cc);
     cholmod_sparse *Q = NULL;
     if (S && DsM) {
         /* Q = S + sigma (D + sigma M) */
@@ -130,14 +134,15 @@ static sq_status setup(sq_ctx *ctx, sq_cea_system *sys, double mu, double sigma,
                                                                    : SQ_ERR_LIBRARY,
                         "cea: UMFPACK failed to factorise the shifted matrix (status %d)",
                         status);
-    balance(op, sys->K);
+    balance(op, K);
     return SQ_OK;
 }
 
-static void teardown(shift_invert *op, cholmod_common *cc)
+static void teardown(shift_invert *op)
 {
-    cholmod_free_sparse(&op->Q, cc);
-    cholmod_free_sparse(&op->DsM, cc);
+    cholmod_free_sparse(&op->Q, &op->cc);
+    cholmod_free_sparse(&op->DsM, &op->cc);
+    cholmod_finish(&op->cc);
     if (op->numeric)
         umfpack_di_free_numeric(&op->numeric);
     free(op->rhs);
@@ -173,11 +178,11 @@ static sq_status dense_solve(sq_ctx *ctx, sq_cea_system *sys, double mu,
         A[i + (n + i) * n2] = 1;
         B[i + i * n2] = 1;
     }
-    put(sys->K, -1, A, n2, n, 0);
-    put(sys->F, -mu, A, n2, n, 0);
-    put(sys->C, -1, A, n2, n, n);
-    put(sys->G, -mu, A, n2, n, n);
-    put(sys->M, 1, B, n2, n, n);
+    put(sq_sparse_cholmod(sys->K), -1, A, n2, n, 0);
+    put(sq_sparse_cholmod(sys->F), -mu, A, n2, n, 0);
+    put(sq_sparse_cholmod(sys->C), -1, A, n2, n, n);
+    put(sq_sparse_cholmod(sys->G), -mu, A, n2, n, n);
+    put(sq_sparse_cholmod(sys->M), 1, B, n2, n, n);
     lapack_int info = LAPACKE_dggev(LAPACK_COL_MAJOR, 'N', 'V', (lapack_int)n2, A,
                                     (lapack_int)n2, B, (lapack_int)n2, ar, ai, be, NULL, 1, vr,
                                     (lapack_int)n2);
@@ -290,7 +295,7 @@ sq_status sq_cea_full_solve(sq_ctx *ctx, sq_cea_system *sys, double mu,
     out->count = c;
     if (st == SQ_OK)
         st = sq_cea_step_finish(ctx, out, opt);
-    teardown(&op, sys->cc);
+    teardown(&op);
     free(resid);
     free(V);
     free(workd);

@@ -5,8 +5,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <cblas.h> /* OpenBLAS: openblas_get/set_num_threads */
-
 #include "cea_impl.h"
 
 void sq_cea_defaults(sq_cea_options *opt)
@@ -202,10 +200,10 @@ sq_status sq_cea_run(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *opt,
     size_t cap = 0;
     /* The reduced sweep is many small dense dgeev (2N x 2N): waking BLAS threads for each
      * costs more than they save (bench/cea_sweep.sh: sweep 14.2 s on 2 threads, 8.3 s on 1). */
-    int blas_threads = openblas_get_num_threads();
+    sq_sparse_threads threads;
     int one_thread = opt->method == SQ_CEA_REDUCED && 2 * s.N <= 1000;
     if (one_thread)
-        openblas_set_num_threads(1);
+        sq_sparse_threads_set_blas(&threads, 1);
     /* Full-space vectors are n long: keep them all only while that stays modest, else only
      * the previous step's (for tracking). */
     int keep_all = opt->method == SQ_CEA_REDUCED ||
@@ -252,7 +250,7 @@ sq_status sq_cea_run(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *opt,
         st = sq_cea_merges(ctx, &s, r);
     r->time_merge_s = sq_cea_now() - t2;
     if (one_thread)
-        openblas_set_num_threads(blas_threads);
+        sq_sparse_threads_restore(&threads);
     r->time_sweep_s = sq_cea_now() - t1;
     for (int m = 0; m < 4; m++)
         free(s.proj[m]);

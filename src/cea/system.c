@@ -1,6 +1,5 @@
 /* system.c: the CEA system M x'' + (C + mu G) x' + (K + mu F) x = 0: Matrix Market input
- * (cholmod_read_sparse) and validation (shapes, finite values, M symmetric positive definite). */
-#include <errno.h>
+ * (sq_sparse_read) and validation (shapes, finite values, M symmetric positive definite). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,30 +9,17 @@
 
 sq_status sq_cea_system_create(sq_ctx *ctx, sq_cea_system **out)
 {
-    *out = NULL;
-    sq_cea_system *sys = sq_calloc(ctx, 1, sizeof *sys);
-    cholmod_common *cc = sys ? sq_calloc(ctx, 1, sizeof *cc) : NULL;
-    if (!cc) {
-        free(sys);
-        return SQ_ERR_NOMEM;
-    }
-    sys->cc = cc;
-    cholmod_start(sys->cc);
-    sys->cc->print = 0; /* the library never prints; errors come back through cc.status */
-    sys->cc->error_handler = NULL;
-    *out = sys;
-    return SQ_OK;
+    *out = sq_calloc(ctx, 1, sizeof **out);
+    return *out ? SQ_OK : SQ_ERR_NOMEM;
 }
 
 void sq_cea_system_free(sq_cea_system *sys)
 {
     if (!sys)
         return;
-    cholmod_sparse **mats[] = {&sys->M, &sys->K, &sys->C, &sys->F, &sys->G};
+    sq_sparse *mats[] = {sys->M, sys->K, sys->C, sys->F, sys->G};
     for (size_t i = 0; i < sizeof mats / sizeof mats[0]; i++)
-        cholmod_free_sparse(mats[i], sys->cc);
-    cholmod_finish(sys->cc);
-    free(sys->cc);
+        sq_sparse_free(mats[i]);
     free(sys->coords);
     free(sys->cells);
     free(sys->dof_of);
@@ -43,35 +29,29 @@ void sq_cea_system_free(sq_cea_system *sys)
     free(sys);
 }
 
-/* Full (stype 0), packed, sorted copy of A, replacing A. */
-static int make_full(cholmod_sparse **A, cholmod_common *cc)
+/* Full (stype 0), packed, sorted copy of A, replacing A's matrix. */
+static int make_full(sq_sparse *A)
 {
-    cholmod_sparse *B = cholmod_copy(*A, 0, 1, cc);
-    if (!B)
-        return 0;
-    cholmod_free_sparse(A, cc);
-    cholmod_sort(B, cc);
-    *A = B;
-    return 1;
+    cholmod_common cc;
+    sq_sparse_common_start(&cc);
+    cholmod_sparse *B = cholmod_copy(A->A, 0, 1, &cc);
+    if (B) {
+        cholmod_free_sparse(&A->A, &cc);
+        cholmod_sort(B, &cc);
+        A->A = B;
+    }
+    cholmod_finish(&cc);
+    return B != NULL;
 }
 
-static sq_status read_one(sq_ctx *ctx, const char *path, const char *what, cholmod_sparse **A,
-                          cholmod_common *cc)
+static sq_status read_one(sq_ctx *ctx, const char *path, const char *what, sq_sparse **A)
 {
-    FILE *f = fopen(path, "r");
-    if (!f)
-        return sq_error(ctx, SQ_ERR_IO, "%s: cannot open %s matrix: %s", path, what,
-                        strerror(errno));
-    *A = cholmod_read_sparse(f, cc);
-    fclose(f);
-    if (!*A)
-        return sq_error(ctx, SQ_ERR_INPUT,
-                        "%s: not a readable Matrix Market sparse matrix (%s matrix; CHOLMOD "
-                        "status %d)", path, what, cc->status);
-    if ((*A)->xtype != CHOLMOD_REAL)
-        return sq_error(ctx, SQ_ERR_INPUT, "%s: the %s matrix must be real (not pattern or "
-                        "complex)", path, what);
-    if (!make_full(A, cc))
+    char name[64];
+    snprintf(name, sizeof name, "%s matrix", what);
+    sq_status st = sq_sparse_read(ctx, path, name, A);
+    if (st != SQ_OK)
+        return st;
+    if (!make_full(*A))
         return sq_error(ctx, SQ_ERR_NOMEM, "%s: out of memory converting the %s matrix",
                         path, what);
     return SQ_OK;
@@ -87,7 +67,7 @@ sq_status sq_cea_read_matrices(sq_ctx *ctx, const sq_cea_matrix_files *files,
         return st;
     struct {
         const char *path, *what;
-        cholmod_sparse **A;
+        sq_sparse **A;
     } list[] = {
         {files->mass, "mass", &sys->M},
         {files->stiffness, "stiffness", &sys->K},
@@ -97,7 +77,7 @@ sq_status sq_cea_read_matrices(sq_ctx *ctx, const sq_cea_matrix_files *files,
     };
     for (size_t i = 0; i < sizeof list / sizeof list[0] && st == SQ_OK; i++)
         if (list[i].path)
-            st = read_one(ctx, list[i].path, list[i].what, list[i].A, sys->cc);
+            st = read_one(ctx, list[i].path, list[i].what, list[i].A);
     if (st == SQ_OK && (!sys->M || !sys->K))
         st = sq_error(ctx, SQ_ERR_INPUT, "cea: the mass and stiffness matrices are required");
     if (st == SQ_OK) {
@@ -134,17 +114,18 @@ static double asymmetry(cholmod_sparse *A, cholmod_common *cc)
     return a > 0 ? d / a : d;
 }
 
-sq_status sq_cea_system_check(sq_ctx *ctx, sq_cea_system *sys)
+/* The checks of sq_cea_system_check on sys's CHOLMOD matrices, with the common cc. */
+static sq_status check(sq_ctx *ctx, sq_cea_system *sys, cholmod_common *cc)
 {
-    cholmod_common *cc = sys->cc;
     struct {
         const char *what;
         cholmod_sparse *A;
-    } list[] = {{"mass", sys->M}, {"stiffness", sys->K}, {"damping", sys->C},
-                {"friction stiffness", sys->F}, {"friction damping", sys->G}};
-    if (!sys->M || !sys->K)
-        return sq_error(ctx, SQ_ERR_INPUT, "cea: the mass and stiffness matrices are required");
-    sys->n = sys->M->nrow;
+    } list[] = {{"mass", sq_sparse_cholmod(sys->M)}, {"stiffness", sq_sparse_cholmod(sys->K)},
+                {"damping", sq_sparse_cholmod(sys->C)},
+                {"friction stiffness", sq_sparse_cholmod(sys->F)},
+                {"friction damping", sq_sparse_cholmod(sys->G)}};
+    cholmod_sparse *M = list[0].A, *K = list[1].A;
+    sys->n = M->nrow;
     for (size_t m = 0; m < sizeof list / sizeof list[0]; m++) {
         cholmod_sparse *A = list[m].A;
         if (!A)
@@ -171,13 +152,13 @@ sq_status sq_cea_system_check(sq_ctx *ctx, sq_cea_system *sys)
     }
     if (sys->n == 0)
         return sq_error(ctx, SQ_ERR_INPUT, "cea: the matrices are empty (0 x 0)");
-    double asym = asymmetry(sys->M, cc);
+    double asym = asymmetry(M, cc);
     if (!(asym <= 1e-10))
         return sq_error(ctx, SQ_ERR_INPUT,
                         "cea: the mass matrix is not symmetric (max |M - M^T| / max |M| = %.3g)",
                         asym);
     /* Positive definiteness: a Cholesky factorisation of the upper triangle succeeds. */
-    cholmod_sparse *Mu = cholmod_copy(sys->M, 1, 1, cc);
+    cholmod_sparse *Mu = cholmod_copy(M, 1, 1, cc);
     if (!Mu)
         return sq_error(ctx, SQ_ERR_NOMEM, "cea: out of memory checking the mass matrix");
     int final_ll = cc->final_ll, supernodal = cc->supernodal;
@@ -194,10 +175,21 @@ sq_status sq_cea_system_check(sq_ctx *ctx, sq_cea_system *sys)
         return sq_error(ctx, SQ_ERR_INPUT,
                         "cea: the mass matrix is not positive definite (Cholesky fails at "
                         "column %zu of %zu)", minor + 1, sys->n);
-    double kasym = asymmetry(sys->K, cc);
+    double kasym = asymmetry(K, cc);
     if (kasym > 1e-10)
         sq_log(ctx, SQ_LOG_WARNING,
                "cea: the stiffness matrix is not symmetric (max |K - K^T| / max |K| = %.3g); "
                "the real-mode basis uses its symmetric part", kasym);
     return SQ_OK;
+}
+
+sq_status sq_cea_system_check(sq_ctx *ctx, sq_cea_system *sys)
+{
+    if (!sys->M || !sys->K)
+        return sq_error(ctx, SQ_ERR_INPUT, "cea: the mass and stiffness matrices are required");
+    cholmod_common cc;
+    sq_sparse_common_start(&cc);
+    sq_status st = check(ctx, sys, &cc);
+    cholmod_finish(&cc);
+    return st;
 }

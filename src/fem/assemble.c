@@ -11,16 +11,25 @@
 
 #include "fem_impl.h"
 
-void sq_fem_system_free(sq_fem_system *sys, cholmod_common *cc)
+void sq_fem_system_free(sq_fem_system *sys)
 {
     if (!sys)
         return;
     free(sys->dof);
-    if (cc) {
-        cholmod_free_sparse(&sys->K, cc);
-        cholmod_free_sparse(&sys->M, cc);
-    }
+    sq_sparse_free(sys->K);
+    sq_sparse_free(sys->M);
     memset(sys, 0, sizeof *sys);
+}
+
+/* An ndof x ndof upper-triangle (stype 1), sorted, packed matrix with room for nnz. */
+static sq_status upper_matrix(sq_ctx *ctx, size_t ndof, size_t nnz, sq_sparse **out)
+{
+    cholmod_common cc;
+    sq_sparse_common_start(&cc);
+    cholmod_sparse *A = cholmod_allocate_sparse(ndof, ndof, nnz, 1, 1, 1, CHOLMOD_REAL, &cc);
+    sq_status st = sq_sparse_wrap(ctx, &A, &cc, out);
+    cholmod_finish(&cc);
+    return st;
 }
 
 static int cmp_int(const void *a, const void *b)
@@ -92,7 +101,7 @@ static sq_status node_graph(sq_ctx *ctx, const sq_mesh *mesh, const int *n2e_p,
 /* Column patterns from the node graph: K's column (B, c) holds rows (A, 0..2) of every
  * neighbour A < B, then (B, 0..c); M's holds (A, c) and (B, c). */
 static sq_status patterns(sq_ctx *ctx, const sq_mesh *mesh, const int *adj_p,
-                          const int *adj, cholmod_common *cc, sq_fem_system *out)
+                          const int *adj, sq_fem_system *out)
 {
     size_t nn = mesh->nnodes, ndof = out->ndof, nnzk = 0, nnzm = 0;
     for (size_t B = 0; B < nn; B++) {
@@ -105,12 +114,12 @@ static sq_status patterns(sq_ctx *ctx, const sq_mesh *mesh, const int *adj_p,
     if (nnzk > (size_t)2147483000)
         return sq_error(ctx, SQ_ERR_INPUT,
                         "fem: %zu matrix entries exceed CHOLMOD's int indices", nnzk);
-    out->K = cholmod_allocate_sparse(ndof, ndof, nnzk, 1, 1, 1, CHOLMOD_REAL, cc);
-    out->M = cholmod_allocate_sparse(ndof, ndof, nnzm, 1, 1, 1, CHOLMOD_REAL, cc);
-    if (!out->K || !out->M)
+    if (upper_matrix(ctx, ndof, nnzk, &out->K) != SQ_OK ||
+        upper_matrix(ctx, ndof, nnzm, &out->M) != SQ_OK)
         return sq_error(ctx, SQ_ERR_NOMEM, "fem: no memory for %zu-DOF stiffness and mass",
                         ndof);
-    int *Kp = out->K->p, *Ki = out->K->i, *Mp = out->M->p, *Mi = out->M->i;
+    cholmod_sparse *K = out->K->A, *M = out->M->A;
+    int *Kp = K->p, *Ki = K->i, *Mp = M->p, *Mi = M->i;
     size_t pk = 0, pm = 0;
     Kp[0] = Mp[0] = 0;
     for (size_t B = 0; B < nn; B++)
@@ -125,8 +134,8 @@ static sq_status patterns(sq_ctx *ctx, const sq_mesh *mesh, const int *adj_p,
             Kp[j + 1] = (int)pk;
             Mp[j + 1] = (int)pm;
         }
-    memset(out->K->x, 0, pk * sizeof(double));
-    memset(out->M->x, 0, pm * sizeof(double));
+    memset(K->x, 0, pk * sizeof(double));
+    memset(M->x, 0, pm * sizeof(double));
     return SQ_OK;
 }
 
@@ -180,7 +189,7 @@ static sq_status color_elements(sq_ctx *ctx, const sq_mesh *mesh, const int *n2e
 }
 
 sq_status sq_fem_assemble(sq_ctx *ctx, const sq_mesh *mesh, const sq_material *mat,
-                          cholmod_common *cc, sq_fem_system *out)
+                          sq_fem_system *out)
 {
     memset(out, 0, sizeof *out);
     size_t nn = mesh->nnodes, ne = mesh->nelems;
@@ -221,12 +230,12 @@ sq_status sq_fem_assemble(sq_ctx *ctx, const sq_mesh *mesh, const sq_material *m
     if (st == SQ_OK)
         st = color_elements(ctx, mesh, n2e_p, n2e, order, cstart, &ncolors);
     if (st == SQ_OK)
-        st = patterns(ctx, mesh, adj_p, adj, cc, out);
+        st = patterns(ctx, mesh, adj_p, adj, out);
     if (st != SQ_OK)
         goto done;
     {
-        const int *Kp = out->K->p, *Mp = out->M->p;
-        double *Kx = out->K->x, *Mx = out->M->x;
+        const int *Kp = out->K->A->p, *Mp = out->M->A->p;
+        double *Kx = out->K->A->x, *Mx = out->M->A->x;
         int bad = 0;
         long bad_elem = -1;
         size_t nd = 3 * (size_t)npe;
@@ -296,6 +305,6 @@ done:
     free(mark);
     free(order);
     if (st != SQ_OK)
-        sq_fem_system_free(out, cc);
+        sq_fem_system_free(out);
     return st;
 }

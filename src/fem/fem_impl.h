@@ -2,9 +2,7 @@
 #ifndef SQ_FEM_IMPL_H
 #define SQ_FEM_IMPL_H
 
-#include <cholmod.h>
-
-#include "squeal/sq_sparse.h"
+#include "sparse_shared.h"
 #include "squeal/sq_fem.h"
 
 

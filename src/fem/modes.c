@@ -44,14 +44,11 @@ sq_status sq_fem_modes_solve(sq_ctx *ctx, const sq_mesh *mesh, const sq_material
                              const sq_fem_options *opt, sq_fem_modes *out)
 {
     memset(out, 0, sizeof *out);
-    cholmod_common cc;
-    cholmod_start(&cc);
-    cc.print = 0;
     sq_fem_system sys = {0};
     sq_sparse_eigen_result er = {0};
     sq_status st = sq_progress(ctx, 0, "assembly");
     if (st == SQ_OK)
-        st = sq_fem_assemble(ctx, mesh, mat, &cc, &sys);
+        st = sq_fem_assemble(ctx, mesh, mat, &sys);
     if (st != SQ_OK)
         goto done;
     size_t nfixed = 0;
@@ -78,7 +75,7 @@ sq_status sq_fem_modes_solve(sq_ctx *ctx, const sq_mesh *mesh, const sq_material
     }
     st = sq_progress(ctx, 0.2, "eigensolution");
     if (st == SQ_OK)
-        st = sq_sparse_eigen_solve(ctx, sys.K, sys.M, &cc, &eo, &er);
+        st = sq_sparse_eigen_solve(ctx, sys.K, sys.M, &eo, &er);
     if (st != SQ_OK && st != SQ_ERR_NOCONV)
         goto done;
     /* The rigid-body pairs of a free-free rotor are the lowest six (their frequencies are
@@ -118,8 +115,7 @@ sq_status sq_fem_modes_solve(sq_ctx *ctx, const sq_mesh *mesh, const sq_material
         keep_band(out, nd, opt->fmin_hz, opt->fmax_hz);
 done:
     sq_sparse_eigen_result_free(&er);
-    sq_fem_system_free(&sys, &cc);
-    cholmod_finish(&cc);
+    sq_fem_system_free(&sys);
     if (st != SQ_OK && st != SQ_ERR_NOCONV) {
         sq_fem_modes_free(out);
     } else if (st == SQ_OK) {

@@ -132,10 +132,10 @@ static sq_status factorise(sq_ctx *ctx, cholmod_sparse *S, int *perm, cholmod_co
     if (!L)
         return sq_error(ctx, cc->status == CHOLMOD_OUT_OF_MEMORY ? SQ_ERR_NOMEM : SQ_ERR_LIBRARY,
                         "eigen: CHOLMOD analyze failed (status %d)", cc->status);
-    sq_sparse_eigen_threads saved;
-    sq_sparse_eigen_threads_set(&saved, sq_sparse_eigen_threads_for(ctx, cc->fl));
+    sq_sparse_threads saved;
+    sq_sparse_threads_set(&saved, sq_sparse_threads_for(ctx, cc->fl));
     cholmod_factorize(S, L, cc);
-    sq_sparse_eigen_threads_restore(&saved);
+    sq_sparse_threads_restore(&saved);
     if (cc->status == CHOLMOD_NOT_POSDEF || L->minor < L->n) {
         /* An indefinite shift (sigma inside the spectrum): LDL' without pivoting works for
          * these matrices unless sigma hits an eigenvalue. */
@@ -384,8 +384,24 @@ static sq_status check_matrix(sq_ctx *ctx, const cholmod_sparse *A, const char *
     return SQ_OK;
 }
 
-sq_status sq_sparse_eigen_solve(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M, cholmod_common *cc,
-                         const sq_sparse_eigen_options *opt, sq_sparse_eigen_result *out)
+sq_status sq_sparse_eigen_solve(sq_ctx *ctx, const sq_sparse *K, const sq_sparse *M,
+                                const sq_sparse_eigen_options *opt, sq_sparse_eigen_result *out)
+{
+    if (!out)
+        return sq_error(ctx, SQ_ERR_INPUT, "eigen: no result");
+    memset(out, 0, sizeof *out);
+    if (!K || !M)
+        return sq_error(ctx, SQ_ERR_INPUT, "eigen: %s is NULL", K ? "M" : "K");
+    cholmod_common cc;
+    sq_sparse_common_start(&cc);
+    sq_status st = sq_sparse_eigen_solve_cholmod(ctx, K->A, M->A, &cc, opt, out);
+    cholmod_finish(&cc);
+    return st;
+}
+
+sq_status sq_sparse_eigen_solve_cholmod(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *M,
+                                        cholmod_common *cc, const sq_sparse_eigen_options *opt,
+                                        sq_sparse_eigen_result *out)
 {
     if (!out)
         return sq_error(ctx, SQ_ERR_INPUT, "eigen: no result");
@@ -454,8 +470,8 @@ sq_status sq_sparse_eigen_solve(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *
         /* One thread for the Lanczos phase: its triangular solves and vector updates are
          * memory-bound level-2 calls, which idle threads only slow down (they spin between
          * calls and take the core from the solve). */
-        sq_sparse_eigen_threads saved;
-        sq_sparse_eigen_threads_set(&saved, 1);
+        sq_sparse_threads saved;
+        sq_sparse_threads_set(&saved, 1);
         if (st == SQ_OK && !want.band) {
             st = arpack_run(ctx, Mu, L, cc, want.count, want.sigma, opt->tol,
                             opt->max_iterations, out);
@@ -483,7 +499,7 @@ sq_status sq_sparse_eigen_solve(sq_ctx *ctx, cholmod_sparse *K, cholmod_sparse *
                 out->converged = m;
             }
         }
-        sq_sparse_eigen_threads_restore(&saved);
+        sq_sparse_threads_restore(&saved);
         cholmod_free_factor(&L, cc);
         if (ko)
             cholmod_free_sparse(&Ku, cc);

@@ -4,6 +4,7 @@
 #ifndef _DEFAULT_SOURCE
 #define _DEFAULT_SOURCE
 #endif
+#include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -52,10 +53,22 @@ static void *hp_calloc(size_t n, size_t size)
 }
 static void *hp_realloc(void *p, size_t n) { return advise(realloc(p, n), n); }
 
-void sq_sparse_use_huge_pages(void)
+static void swap_allocator(void)
 {
     SuiteSparse_config.malloc_func = hp_malloc;
     SuiteSparse_config.calloc_func = hp_calloc;
     SuiteSparse_config.realloc_func = hp_realloc;
     SuiteSparse_config.free_func = free;
+}
+
+/* Guards the one write of SuiteSparse's allocator table.  That table (SuiteSparse_config)
+ * is SuiteSparse's own global, read by every CHOLMOD and UMFPACK call of the process: it
+ * cannot hang off an sq_ctx, so the swap is process-wide, done once whichever thread asks
+ * first (pthread_once), and harmless to ask for again.  Blocks from before the swap stay
+ * valid: hp_* hand out malloc'd blocks and free() releases both kinds. */
+static pthread_once_t huge_pages_once = PTHREAD_ONCE_INIT;
+
+void sq_sparse_use_huge_pages(void)
+{
+    pthread_once(&huge_pages_once, swap_allocator);
 }

@@ -5,6 +5,7 @@
 #include <cholmod.h>
 
 #include "squeal/sq_sparse.h"
+#include "sparse_shared.h"
 
 /* What the caller wants, in lambda units. */
 typedef struct {
@@ -30,17 +31,6 @@ int sq_sparse_eigen_shift_on_pattern(const cholmod_sparse *K, const cholmod_spar
  * blocks or the dissection fails.  SQ_ERR_NOMEM when an array cannot be allocated. */
 sq_status sq_sparse_eigen_block_ordering(sq_ctx *ctx, const cholmod_sparse *A, cholmod_common *cc,
                                   int **perm);
-
-/* Thread counts of one solver phase (BLAS, and OpenMP inside CHOLMOD), saved to restore. */
-typedef struct {
-    int blas, omp, dynamic;
-} sq_sparse_eigen_threads;
-/* Threads worth using on a factorisation of `flops`: 1 for small ones, else the context's
- * count (0: OpenBLAS's). */
-int sq_sparse_eigen_threads_for(sq_ctx *ctx, double flops);
-/* Use n BLAS threads and at most n OpenMP threads on this thread until restored. */
-void sq_sparse_eigen_threads_set(sq_sparse_eigen_threads *saved, int n);
-void sq_sparse_eigen_threads_restore(const sq_sparse_eigen_threads *saved);
 
 /* The value of A(i, j) convention: visit every stored entry of a symmetric matrix as
  * (i, j, v) in the upper triangle (i <= j), whatever its stype.  Returns 0 on a full
