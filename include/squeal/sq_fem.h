@@ -21,6 +21,13 @@ extern "C" {
 sq_status sq_fem_element(sq_ctx *ctx, int nn, const double *xyz, const sq_material *mat,
                          double *Ke, double *Me);
 
+/* Shape functions N[a] and their derivatives Nu[a], Nv[a] of a 4- or 8-node quadrilateral
+ * face (nf) at natural coordinates (u, v), node order of sq_mesh_quad_nodes. */
+void sq_fem_quad_shape(int nf, double u, double v, double *N, double *Nu, double *Nv);
+/* The face matrix S_ab = int N_a N_b dA (nf x nf, column-major) of a face with node
+ * coordinates X (3 per node, m), by 3x3 Gauss; returns the face's area, m^2. */
+double sq_fem_face_matrix(int nf, const double *X, double *S);
+
 /* The assembled system: K and M over the free DOFs, upper triangle (stype 1). */
 typedef struct {
     size_t ndof;             /* free DOFs */

@@ -1,5 +1,6 @@
 /* sq_mesh.h: the mesh module: the mesh type (nodes, elements, fixed nodes, the friction
- * ring's lattice) and the structured generators of the annular disc and the hat rotor. */
+ * ring's lattice) and the structured generators of the annular disc, the hat rotor and the
+ * brake pads that conform to them. */
 #ifndef SQ_MESH_H
 #define SQ_MESH_H
 
@@ -75,9 +76,51 @@ typedef struct {
 /* Natural coordinates (xi, eta, zeta in {-1, 0, 1}) of a hexahedron's nodes in the order
  * above: 20 rows, the first 8 being the 8-node element's. */
 const signed char (*sq_mesh_hex_nodes(void))[3];
+/* Natural coordinates (u, v) of a serendipity quadrilateral face's 4 or 8 nodes: corners
+ * (-1,-1) (1,-1) (1,1) (-1,1), then the mid-sides (0,-1) (1,0) (0,1) (-1,0). */
+const signed char (*sq_mesh_quad_nodes(void))[2];
 
 sq_status sq_mesh_rotor_build(sq_ctx *ctx, const sq_mesh_rotor *model, sq_mesh *out);
 void sq_mesh_free(sq_mesh *mesh);
+
+/* ---- brake pads ----------------------------------------------------------------------- */
+
+/* [pad inner] / [pad outer]: one pad, a lining (friction material, against the disc) and a
+ * steel backplate, an annular sector snapped to the disc mesh's element lines. */
+typedef struct {
+    int enabled;               /* 1 when the config has the pad's section */
+    int side;                  /* +1: on the face z = h ([pad outer]); -1: z = 0 ([pad inner]) */
+    double angle_deg, arc_deg; /* centre and extent of the arc, degrees */
+    double inner_radius, outer_radius; /* m */
+    double lining_thickness, backplate_thickness; /* m */
+} sq_mesh_pad;
+
+/* A pad's hexahedral mesh (the rotor mesh's order), conforming to the rotor's ring lattice
+ * over the contact patch: a structured lattice of lines in r, z and theta, node
+ * id[(i nJ + j) nK + k] (-1 where a serendipity element has none) at the rotor's ring radius
+ * ring_r[I0 + i] and angle 2 pi (K0 + k) / ring_nt.  Elements run r, then z, then theta
+ * fastest: element (er, ez, et) is number (er nel_z + ez) nel_t + et. */
+typedef struct {
+    size_t nnodes, nelems;
+    int nodes_per_elem;       /* 8 or 20, as the rotor's */
+    double *xyz;              /* 3 * nnodes, m */
+    int *conn;                /* nodes_per_elem * nelems, node order as sq_mesh */
+    long nI, nJ, nK;          /* lattice lines in r, z, theta */
+    long I0, K0;              /* the rotor's ring lattice line of the pad's first r and theta */
+    long nel_r, nel_t, nel_z; /* elements in r, theta, z */
+    long lining_lo, lining_hi; /* z elements [lo, hi) are lining, the others backplate */
+    long contact_j, back_j;   /* z lattice line of the contact face and of the back face */
+    int *id;                  /* nI * nJ * nK lattice -> node, -1 */
+} sq_mesh_pad_mesh;
+
+/* Mesh `pad` against the rotor mesh `rotor` of the disc `disc` (its thickness places the
+ * outer pad).  SQ_ERR_INPUT when the pad covers no element of the rotor mesh.  out is zeroed
+ * first; free it with sq_mesh_pad_mesh_free whatever the status. */
+sq_status sq_mesh_pad_build(sq_ctx *ctx, const sq_mesh *rotor, const sq_disc *disc,
+                            const sq_mesh_pad *pad, sq_mesh_pad_mesh *out);
+void sq_mesh_pad_mesh_free(sq_mesh_pad_mesh *p);
+/* The node at lattice line (i, j, k) of r, z, theta, or -1. */
+int sq_mesh_pad_node(const sq_mesh_pad_mesh *p, long i, long j, long k);
 
 #ifdef __cplusplus
 }

@@ -74,19 +74,9 @@ double sq_cea_now(void);
 
 #include "squeal/sq_fem.h"
 
-/* One pad: a lining (friction material, against the disc) and a steel backplate, an
- * annular sector snapped to the disc mesh's element lines. */
-typedef struct {
-    int enabled;
-    int side;                  /* +1: on the face z = h ([pad outer]); -1: z = 0 ([pad inner]) */
-    double angle_deg, arc_deg; /* centre and extent of the arc, degrees */
-    double inner_radius, outer_radius; /* m */
-    double lining_thickness, backplate_thickness; /* m */
-} sq_cea_pad;
-
 typedef struct {
     sq_mesh_rotor disc;         /* [disc], [material], [mesh] (and [hat]) */
-    sq_cea_pad pads[2];        /* inner (z = 0 side), outer (z = h side) */
+    sq_mesh_pad pads[2];        /* inner (z = 0 side), outer (z = h side) */
     sq_material lining, backplate;
     double normal_stiffness;   /* contact penalty, N/m^3 (pressure per unit gap) */
     double friction;           /* nominal mu */

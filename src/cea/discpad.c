@@ -2,7 +2,9 @@
  * the disc over the contact patch, distributed penalty contact K_c = k_n int N'N dA on the
  * normal gap, friction K_f1 (tangential traction mu times the normal traction change, in the
  * sliding direction; Ouyang, Nack, Yuan and Chen, Int. J. Vehicle Noise and Vibration 1, 2005,
- * sec. 3), friction-slope damping and spring supports.  Terms in docs/theory-cea.md. */
+ * sec. 3), friction-slope damping and spring supports.  Terms in docs/theory-cea.md.  The
+ * meshes come from the mesh module (sq_mesh_rotor_build, sq_mesh_pad_build), the element and
+ * face integrals from fem, the triplet assembly from sparse. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -31,195 +33,13 @@ static cholmod_sparse *embed(cholmod_sparse *A, size_t n, cholmod_common *cc)
     return B;
 }
 
-/* ---- face integrals ---------------------------------------------------------------- */
-
-/* Serendipity quadrilateral (4 or 8 nodes): corners (-1,-1) (1,-1) (1,1) (-1,1), then the
- * mid-sides (0,-1) (1,0) (0,1) (-1,0). */
-static const signed char quad_nat[8][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1},
-                                           {0, -1},  {1, 0},  {0, 1}, {-1, 0}};
-
-static void quad_shape(int nf, double u, double v, double *N, double *Nu, double *Nv)
-{
-    for (int a = 0; a < nf; a++) {
-        double ua = quad_nat[a][0], va = quad_nat[a][1];
-        if (nf == 4) {
-            N[a] = 0.25 * (1 + u * ua) * (1 + v * va);
-            Nu[a] = 0.25 * ua * (1 + v * va);
-            Nv[a] = 0.25 * va * (1 + u * ua);
-        } else if (a < 4) {
-            N[a] = 0.25 * (1 + u * ua) * (1 + v * va) * (u * ua + v * va - 1);
-            Nu[a] = 0.25 * ua * (1 + v * va) * (2 * u * ua + v * va);
-            Nv[a] = 0.25 * va * (1 + u * ua) * (u * ua + 2 * v * va);
-        } else if (ua == 0) {
-            N[a] = 0.5 * (1 - u * u) * (1 + v * va);
-            Nu[a] = -u * (1 + v * va);
-            Nv[a] = 0.5 * va * (1 - u * u);
-        } else {
-            N[a] = 0.5 * (1 + u * ua) * (1 - v * v);
-            Nu[a] = 0.5 * ua * (1 - v * v);
-            Nv[a] = -v * (1 + u * ua);
-        }
-    }
-}
-
-/* S_ab = int N_a N_b dA over a face with node coordinates X (3 per node), 3x3 Gauss. */
-static double face_matrix(int nf, const double *X, double *S)
-{
-    static const double g[3] = {-0.774596669241483377, 0, 0.774596669241483377};
-    static const double w[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
-    double N[8], Nu[8], Nv[8], area = 0;
-    memset(S, 0, (size_t)(nf * nf) * sizeof *S);
-    for (int p = 0; p < 3; p++)
-        for (int q = 0; q < 3; q++) {
-            quad_shape(nf, g[p], g[q], N, Nu, Nv);
-            double du[3] = {0, 0, 0}, dv[3] = {0, 0, 0};
-            for (int a = 0; a < nf; a++)
-                for (int c = 0; c < 3; c++) {
-                    du[c] += Nu[a] * X[3 * a + c];
-                    dv[c] += Nv[a] * X[3 * a + c];
-                }
-            double nx = du[1] * dv[2] - du[2] * dv[1], ny = du[2] * dv[0] - du[0] * dv[2],
-                   nz = du[0] * dv[1] - du[1] * dv[0];
-            double dA = sqrt(nx * nx + ny * ny + nz * nz) * w[p] * w[q];
-            area += dA;
-            for (int a = 0; a < nf; a++)
-                for (int b = 0; b < nf; b++)
-                    S[a + b * nf] += N[a] * N[b] * dA;
-        }
-    return area;
-}
-
 /* ---- pads -------------------------------------------------------------------------- */
 
-/* CalculiX/VTK hexahedron node order in natural coordinates (xi = r, eta = theta, zeta = z). */
-static const signed char hex_nat[20][3] = {
-    {-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}, {-1, -1, 1}, {1, -1, 1}, {1, 1, 1},
-    {-1, 1, 1},   {0, -1, -1}, {1, 0, -1}, {0, 1, -1},  {-1, 0, -1}, {0, -1, 1}, {1, 0, 1},
-    {0, 1, 1},    {-1, 0, 1},  {-1, -1, 0}, {1, -1, 0}, {1, 1, 0},   {-1, 1, 0}};
-
+/* A pad's mesh and the first equation of its DOFs. */
 typedef struct {
-    long nI, nJ, nK;     /* lattice lines in r, z, theta */
-    long I0, K0;         /* first disc-ring lattice line in r and theta */
-    long nel_r, nel_t, nel_z, lining_lo, lining_hi; /* z elements [lo, hi) are lining */
-    int *id;             /* lattice -> pad node, -1 */
-    size_t nnodes, nelems;
-    double *xyz;
-    int *conn;
-    long base;           /* first equation of the pad's DOFs */
-    long contact_j, back_j; /* z lattice line of the contact and back faces */
+    sq_mesh_pad_mesh m;
+    long base;
 } pad_mesh;
-
-static void pad_mesh_free(pad_mesh *p)
-{
-    free(p->id);
-    free(p->xyz);
-    free(p->conn);
-}
-
-static long lattice_index(const pad_mesh *p, long i, long j, long k)
-{
-    return (i * p->nJ + j) * p->nK + k;
-}
-
-static sq_status pad_mesh_build(sq_ctx *ctx, const sq_mesh *dm, const sq_disc *d,
-                                const sq_cea_pad *pad, pad_mesh *p)
-{
-    memset(p, 0, sizeof *p);
-    int q = dm->order;
-    long ring_el_r = ((long)dm->ring_nr - 1) / q, NT = (long)dm->ring_nt / q;
-    /* Snap the radii and the arc to the disc's element lines (conforming meshes). */
-    long er0 = 0, er1 = ring_el_r;
-    double best0 = INFINITY, best1 = INFINITY;
-    for (long e = 0; e <= ring_el_r; e++) {
-        double r = dm->ring_r[q * e];
-        if (fabs(r - pad->inner_radius) < best0)
-            best0 = fabs(r - pad->inner_radius), er0 = e;
-        if (fabs(r - pad->outer_radius) < best1)
-            best1 = fabs(r - pad->outer_radius), er1 = e;
-    }
-    double dth = 360.0 / (double)NT;
-    long et0 = lround((pad->angle_deg - 0.5 * pad->arc_deg) / dth);
-    long et1 = lround((pad->angle_deg + 0.5 * pad->arc_deg) / dth);
-    if (er1 <= er0 || et1 <= et0)
-        return sq_error(ctx, SQ_ERR_INPUT,
-                        "cea: the pad at %g deg (%g - %g m, arc %g deg) covers no element of "
-                        "the disc mesh (%ld radial x %ld circumferential elements): refine "
-                        "[mesh] or enlarge the pad", pad->angle_deg, pad->inner_radius,
-                        pad->outer_radius, pad->arc_deg, ring_el_r, NT);
-    /* Through the thickness: lining and backplate, one quadratic (two linear) element each. */
-    long per = q == 1 ? 2 : 1;
-    p->nel_r = er1 - er0;
-    p->nel_t = et1 - et0;
-    p->nel_z = 2 * per;
-    p->nI = q * p->nel_r + 1;
-    p->nK = q * p->nel_t + 1;
-    p->nJ = q * p->nel_z + 1;
-    p->I0 = q * er0;
-    p->K0 = q * et0;
-    double tl = pad->lining_thickness, tb = pad->backplate_thickness;
-    double zb[5]; /* element boundaries, ascending */
-    if (pad->side > 0) {
-        for (long e = 0; e <= per; e++)
-            zb[e] = d->thickness + tl * (double)e / (double)per;
-        for (long e = 1; e <= per; e++)
-            zb[per + e] = d->thickness + tl + tb * (double)e / (double)per;
-        p->lining_lo = 0;
-        p->lining_hi = per;
-        p->contact_j = 0;
-        p->back_j = p->nJ - 1;
-    } else {
-        for (long e = 0; e <= per; e++)
-            zb[e] = -(tl + tb) + tb * (double)e / (double)per;
-        for (long e = 1; e <= per; e++)
-            zb[per + e] = -tl + tl * (double)e / (double)per;
-        p->lining_lo = per;
-        p->lining_hi = 2 * per;
-        p->contact_j = p->nJ - 1;
-        p->back_j = 0;
-    }
-    size_t nlat = (size_t)(p->nI * p->nJ * p->nK);
-    p->id = sq_calloc(ctx, nlat, sizeof *p->id);
-    if (!p->id)
-        return SQ_ERR_NOMEM;
-    for (long i = 0; i < p->nI; i++)
-        for (long j = 0; j < p->nJ; j++)
-            for (long k = 0; k < p->nK; k++) {
-                int odd = (int)(i % 2) + (int)(j % 2) + (int)(k % 2);
-                p->id[lattice_index(p, i, j, k)] = q == 1 || odd <= 1 ? (int)p->nnodes++ : -1;
-            }
-    p->nelems = (size_t)(p->nel_r * p->nel_t * p->nel_z);
-    int npe = q == 1 ? 8 : 20;
-    p->xyz = sq_calloc(ctx, 3 * p->nnodes, sizeof *p->xyz);
-    p->conn = sq_calloc(ctx, p->nelems * (size_t)npe, sizeof *p->conn);
-    if (!p->xyz || !p->conn)
-        return SQ_ERR_NOMEM;
-    for (long i = 0; i < p->nI; i++) {
-        double r = dm->ring_r[p->I0 + i];
-        for (long j = 0; j < p->nJ; j++) {
-            double z = j % q ? 0.5 * (zb[j / q] + zb[j / q + 1]) : zb[j / q];
-            for (long k = 0; k < p->nK; k++) {
-                int n = p->id[lattice_index(p, i, j, k)];
-                if (n < 0)
-                    continue;
-                double t = 2 * SQ_PI * (double)(p->K0 + k) / (double)dm->ring_nt;
-                p->xyz[3 * n] = r * cos(t);
-                p->xyz[3 * n + 1] = r * sin(t);
-                p->xyz[3 * n + 2] = z;
-            }
-        }
-    }
-    size_t e = 0;
-    for (long er = 0; er < p->nel_r; er++)
-        for (long ez = 0; ez < p->nel_z; ez++)
-            for (long et = 0; et < p->nel_t; et++, e++)
-                for (int a = 0; a < npe; a++) {
-                    long i = q * er + (hex_nat[a][0] + 1) * q / 2;
-                    long k = q * et + (hex_nat[a][1] + 1) * q / 2;
-                    long j = q * ez + (hex_nat[a][2] + 1) * q / 2;
-                    p->conn[e * (size_t)npe + (size_t)a] = p->id[lattice_index(p, i, j, k)];
-                }
-    return SQ_OK;
-}
 
 /* ---- assembly ---------------------------------------------------------------------- */
 
@@ -262,14 +82,16 @@ static void ground_face(builder *b, int nf, const long *eq, const double *S,
 /* The face nodes (lattice offsets) of a face element with origin (u0, v0). */
 static void face_offsets(int q, int a, long *du, long *dv)
 {
-    *du = (quad_nat[a][0] + 1) * q / 2;
-    *dv = (quad_nat[a][1] + 1) * q / 2;
+    *du = (sq_mesh_quad_nodes()[a][0] + 1) * q / 2;
+    *dv = (sq_mesh_quad_nodes()[a][1] + 1) * q / 2;
 }
 
 /* Contact (K), friction (F) and friction-slope damping (C) of one pad against the disc. */
-static void contact(builder *b, const sq_cea_discpad *m, const sq_cea_pad *pad,
-                    const pad_mesh *p, double *patch_area)
+static void contact(builder *b, const sq_cea_discpad *m, const sq_mesh_pad *pad,
+                    const pad_mesh *pm, double *patch_area)
 {
+    const sq_mesh_pad_mesh *p = &pm->m;
+    long base = pm->base;
     const sq_mesh *dm = b->dm;
     int q = b->q, nf = q == 1 ? 4 : 8;
     long iz = pad->side > 0 ? (long)dm->ring_nz - 1 : 0;
@@ -282,7 +104,7 @@ static void contact(builder *b, const sq_cea_discpad *m, const sq_cea_pad *pad,
                 long du, dv;
                 face_offsets(q, a, &du, &dv);
                 long i = q * er + du, k = q * et + dv;
-                int pn = p->id[lattice_index(p, i, p->contact_j, k)];
+                int pn = sq_mesh_pad_node(p, i, p->contact_j, k);
                 long kd = (p->K0 + k) % (long)dm->ring_nt;
                 if (kd < 0)
                     kd += (long)dm->ring_nt;
@@ -293,11 +115,11 @@ static void contact(builder *b, const sq_cea_discpad *m, const sq_cea_pad *pad,
                 polar_dirs(X + 3 * a, t[a], er_);
                 for (int c = 0; c < 3; c++) {
                     t[a][c] *= m->rotation;
-                    peq[3 * a + c] = p->base + 3 * pn + c;
+                    peq[3 * a + c] = base + 3 * pn + c;
                     deq[3 * a + c] = dn >= 0 ? b->ddof[3 * dn + c] : -1;
                 }
             }
-            *patch_area += face_matrix(nf, X, S);
+            *patch_area += sq_fem_face_matrix(nf, X, S);
             for (int a = 0; a < nf; a++)
                 for (int bb = 0; bb < nf; bb++) {
                     double s = S[a + bb * nf];
@@ -330,8 +152,10 @@ static void contact(builder *b, const sq_cea_discpad *m, const sq_cea_pad *pad,
 }
 
 /* Piston springs on the back face and abutment springs on the two end faces. */
-static void supports(builder *b, const sq_cea_discpad *m, const pad_mesh *p)
+static void supports(builder *b, const sq_cea_discpad *m, const pad_mesh *pm)
 {
+    const sq_mesh_pad_mesh *p = &pm->m;
+    long base = pm->base;
     int q = b->q, nf = q == 1 ? 4 : 8;
     /* pass 0 measures the back and end faces, pass 1 spreads the springs over them */
     double area_back = 0, area_end = 0;
@@ -343,14 +167,14 @@ static void supports(builder *b, const sq_cea_discpad *m, const pad_mesh *p)
                 for (int a = 0; a < nf; a++) {
                     long du, dv;
                     face_offsets(q, a, &du, &dv);
-                    int n = p->id[lattice_index(p, q * er + du, p->back_j, q * et + dv)];
+                    int n = sq_mesh_pad_node(p, q * er + du, p->back_j, q * et + dv);
                     memcpy(X + 3 * a, p->xyz + 3 * n, 3 * sizeof(double));
                     for (int c = 0; c < 3; c++) {
-                        eq[3 * a + c] = p->base + 3 * n + c;
+                        eq[3 * a + c] = base + 3 * n + c;
                         dir[a][c] = c == 2;
                     }
                 }
-                double A = face_matrix(nf, X, S);
+                double A = sq_fem_face_matrix(nf, X, S);
                 if (pass == 0)
                     area_back += A;
                 else
@@ -370,16 +194,16 @@ static void supports(builder *b, const sq_cea_discpad *m, const pad_mesh *p)
                         for (int a = 0; a < nf; a++) {
                             long du, dv;
                             face_offsets(q, a, &du, &dv);
-                            int n = p->id[lattice_index(p, q * er + du, q * ez + dv, k)];
+                            int n = sq_mesh_pad_node(p, q * er + du, q * ez + dv, k);
                             memcpy(X + 3 * a, p->xyz + 3 * n, 3 * sizeof(double));
                             double et[3], erd[3];
                             polar_dirs(X + 3 * a, et, erd);
                             for (int c = 0; c < 3; c++) {
-                                eq[3 * a + c] = p->base + 3 * n + c;
+                                eq[3 * a + c] = base + 3 * n + c;
                                 dir[a][c] = d == 0 ? et[c] : erd[c];
                             }
                         }
-                        double A = face_matrix(nf, X, S);
+                        double A = sq_fem_face_matrix(nf, X, S);
                         if (pass == 0 && d == 0 && end == 0)
                             area_end += A;
                         else if (pass == 1)
@@ -390,8 +214,10 @@ static void supports(builder *b, const sq_cea_discpad *m, const pad_mesh *p)
 }
 
 static sq_status pad_elements(sq_ctx *ctx, builder *b, const sq_cea_discpad *m,
-                              const pad_mesh *p)
+                              const pad_mesh *pm)
 {
+    const sq_mesh_pad_mesh *p = &pm->m;
+    long base = pm->base;
     int npe = b->q == 1 ? 8 : 20, nd = 3 * npe;
     double *Ke = sq_calloc(ctx, (size_t)(nd * nd), sizeof *Ke);
     double *Me = sq_calloc(ctx, (size_t)(nd * nd), sizeof *Me);
@@ -407,7 +233,7 @@ static sq_status pad_elements(sq_ctx *ctx, builder *b, const sq_cea_discpad *m,
         st = sq_fem_element(ctx, npe, X, mat, Ke, Me);
         for (int r = 0; st == SQ_OK && r < nd; r++)
             for (int c = 0; c < nd; c++) {
-                long gi = p->base + 3 * cn[r / 3] + r % 3, gj = p->base + 3 * cn[c / 3] + c % 3;
+                long gi = base + 3 * cn[r / 3] + r % 3, gj = base + 3 * cn[c / 3] + c % 3;
                 push(b->K, gi, gj, Ke[r + c * nd]);
                 push(b->M, gi, gj, Me[r + c * nd]);
             }
@@ -419,12 +245,12 @@ static sq_status pad_elements(sq_ctx *ctx, builder *b, const sq_cea_discpad *m,
 
 /* Geometry of the whole model (disc and pads) for mode-shape output. */
 static sq_status geometry(sq_ctx *ctx, sq_cea_system *sys, const sq_mesh *dm,
-                          const int *ddof, const pad_mesh *pads, const sq_cea_pad *const *which,
+                          const int *ddof, const pad_mesh *pads, const sq_mesh_pad *const *which,
                           int npads)
 {
     size_t nn = dm->nnodes, nc = dm->nelems, npe = (size_t)dm->nodes_per_elem;
     for (int i = 0; i < npads; i++)
-        nn += pads[i].nnodes, nc += pads[i].nelems;
+        nn += pads[i].m.nnodes, nc += pads[i].m.nelems;
     sys->nnodes = nn;
     sys->ncells = nc;
     sys->cell_nodes = npe;
@@ -439,12 +265,13 @@ static sq_status geometry(sq_ctx *ctx, sq_cea_system *sys, const sq_mesh *dm,
     memcpy(sys->dof_of, ddof, 3 * dm->nnodes * sizeof(int));
     size_t n0 = dm->nnodes, c0 = dm->nelems;
     for (int i = 0; i < npads; i++) {
-        const pad_mesh *p = &pads[i];
+        const sq_mesh_pad_mesh *p = &pads[i].m;
+        long base = pads[i].base;
         memcpy(sys->coords + 3 * n0, p->xyz, 3 * p->nnodes * sizeof(double));
         for (size_t k = 0; k < npe * p->nelems; k++)
             sys->cells[npe * c0 + k] = p->conn[k] + (int)n0;
         for (size_t k = 0; k < 3 * p->nnodes; k++)
-            sys->dof_of[3 * n0 + k] = (int)(p->base + (long)k);
+            sys->dof_of[3 * n0 + k] = (int)(base + (long)k);
         memset(sys->body + n0, which[i]->side > 0 ? 2 : 1, p->nnodes);
         n0 += p->nnodes;
         c0 += p->nelems;
@@ -520,7 +347,7 @@ sq_status sq_cea_discpad_build(sq_ctx *ctx, const sq_cea_discpad *m, sq_cea_syst
     }
     st = sq_fem_assemble(ctx, &dm, &m->disc.disc.material, &fs);
     long ntot = st == SQ_OK ? (long)fs.ndof : 0;
-    const sq_cea_pad *which[2];
+    const sq_mesh_pad *which[2];
     for (int s = 0; s < 2; s++)
         if (m->pads[s].enabled)
             which[npads++] = &m->pads[s];
@@ -528,9 +355,9 @@ sq_status sq_cea_discpad_build(sq_ctx *ctx, const sq_cea_discpad *m, sq_cea_syst
         st = sq_error(ctx, SQ_ERR_INPUT, "cea: the disc-pad model needs [pad inner] and/or "
                                          "[pad outer]");
     for (int i = 0; st == SQ_OK && i < npads; i++) {
-        st = pad_mesh_build(ctx, &dm, &m->disc.disc, which[i], &pads[i]);
+        st = sq_mesh_pad_build(ctx, &dm, &m->disc.disc, which[i], &pads[i].m);
         pads[i].base = ntot;
-        ntot += 3 * (long)pads[i].nnodes;
+        ntot += 3 * (long)pads[i].m.nnodes;
     }
     b.dm = &dm;
     b.ddof = fs.dof;
@@ -570,7 +397,7 @@ sq_status sq_cea_discpad_build(sq_ctx *ctx, const sq_cea_discpad *m, sq_cea_syst
     for (int i = 0; i < 4; i++)
         sq_sparse_builder_free(*lists[i]);
     for (int i = 0; i < 2; i++)
-        pad_mesh_free(&pads[i]);
+        sq_mesh_pad_mesh_free(&pads[i].m);
     sq_fem_system_free(&fs);
     sq_mesh_free(&dm);
     if (st != SQ_OK) {

@@ -5,7 +5,7 @@
 
 #include "cea_impl.h"
 
-static void load_pad(sq_config *cfg, const char *sec, const sq_disc *d, sq_cea_pad *p)
+static void load_pad(sq_config *cfg, const char *sec, const sq_disc *d, sq_mesh_pad *p)
 {
     p->enabled = 1;
     sq_config_real(cfg, sec, "angle_deg", &p->angle_deg, SQ_ANY_OR(0, "deg"));
