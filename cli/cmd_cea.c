@@ -220,7 +220,7 @@ static int run(sq_cli *cli)
     double nominal = 0.5;
     sq_status st = sq_cea_config_system(cli->ctx, cli->cfg, &sys, &nominal);
     sq_cea_options opt;
-    sq_cea_config_options(cli->cfg, &opt, nominal);
+    sq_cea_config(cli->cfg, nominal, &opt);
     code = sq_cli_finish_config(cli);
     if (!code && st != SQ_OK)
         code = sq_cli_fail(cli, st);
@@ -238,9 +238,7 @@ static int run(sq_cli *cli)
     st = sq_cea_run(cli->ctx, sys, &opt, &r);
     if (st == SQ_OK && cli->out_dir) {
         char *dir = sq_cli_out_path(cli, "");
-        st = dir ? sq_cea_write_tables(cli->ctx, dir, &r) : SQ_ERR_IO;
-        if (st == SQ_OK)
-            st = sq_cea_write_plots(cli->ctx, dir, &r);
+        st = dir ? sq_cea_write(cli->ctx, dir, &r) : SQ_ERR_IO;
         free(dir);
     }
     if (st == SQ_OK && vtk)

@@ -1,5 +1,6 @@
 /* modes_fe.c: "squeal modes --method fe": finite-element modes of the rotor (library: fem),
- * reported as a table, JSON, modes.csv, mode-shape PNGs, a .vtu and a CalculiX deck. */
+ * reported as a table or JSON; the files (modes.csv, mode-shape PNGs, a .vtu and a CalculiX
+ * deck) come from the library's writers. */
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -7,7 +8,6 @@
 #include "squeal/sq_fem.h"
 #include "squeal/sq_sparse.h"
 #include "squeal/sq_core.h"
-#include "squeal/sq_plot.h"
 
 static cJSON *mode_json(const sq_fem_mode *m)
 {
@@ -20,81 +20,8 @@ static cJSON *mode_json(const sq_fem_mode *m)
     return o;
 }
 
-static int write_csv(sq_cli *cli, const sq_fem_modes *modes)
-{
-    char *path = sq_cli_out_path(cli, "modes.csv");
-    if (!path)
-        return sq_cli_fail(cli, SQ_ERR_IO);
-    static const char *const header[] = {"mode", "frequency_hz", "family", "nodal_diameters",
-                                         "nodal_circles", "residual"};
-    double *data = calloc(modes->count ? modes->count * 6 : 1, sizeof *data);
-    if (!data) {
-        free(path);
-        return sq_cli_fail(cli, SQ_ERR_NOMEM);
-    }
-    for (size_t i = 0; i < modes->count; i++) {
-        const sq_fem_mode *m = &modes->modes[i];
-        double row[6] = {(double)(i + 1), m->frequency_hz, m->family, m->nodal_diameters,
-                         m->nodal_circles, m->residual};
-        for (int j = 0; j < 6; j++)
-            data[i * 6 + j] = row[j];
-    }
-    sq_table t = {modes->count, 6, header, data};
-    sq_status s = sq_csv_write(cli->ctx, path, &t,
-                               "finite-element modes; family 0 = out_of_plane, 1 = "
-                               "in_plane_radial, 2 = in_plane_tangential; each double pair "
-                               "listed twice; residual = ||K x - lambda M x|| / ||K x||");
-    free(data);
-    free(path);
-    return sq_cli_fail(cli, s);
-}
-
-/* Contours of the axial displacement of the out-of-plane modes: one PNG each
- * (mode_NN.png) and the first nine side by side (mode_shapes.png). */
-static int plot_shapes(sq_cli *cli, const sq_mesh *mesh, const sq_fem_modes *modes)
-{
-    enum { MAXP = 9 };
-    size_t per = mesh->ring_nr * mesh->ring_nt, nr = 0, nt = 0, np = 0;
-    double *field = calloc((modes->count ? modes->count : 1) * per, sizeof *field);
-    sq_plot_annulus_panel panels[MAXP];
-    char titles[MAXP][96], title[96], name[32];
-    if (!field)
-        return sq_cli_fail(cli, SQ_ERR_NOMEM);
-    const char *ext = "png"; /* --svg: the plot module adds .svg copies */
-    sq_status s = SQ_OK;
-    double r0 = mesh->ring_r[0], r1 = mesh->ring_r[mesh->ring_nr - 1];
-    for (size_t k = 0; k < modes->count && s == SQ_OK; k++) {
-        const sq_fem_mode *m = &modes->modes[k];
-        if (m->family != SQ_FEM_OUT_OF_PLANE)
-            continue;
-        double *v = field + k * per;
-        sq_fem_ring_field(mesh, modes->shapes + k * 3 * modes->nnodes, &nr, &nt, v);
-        snprintf(title, sizeof title, "mode %zu: %.1f Hz  (n, s) = (%d, %d)", k + 1,
-                 m->frequency_hz, m->nodal_diameters, m->nodal_circles);
-        snprintf(name, sizeof name, "mode_%02zu.%s", k + 1, ext);
-        char *path = sq_cli_out_path(cli, name);
-        s = path ? sq_plot_annulus(cli->ctx, path, title, r0, r1, nr, nt, v) : SQ_ERR_IO;
-        free(path);
-        if (np < MAXP) {
-            snprintf(titles[np], sizeof titles[np], "%.1f Hz (%d, %d)", m->frequency_hz,
-                     m->nodal_diameters, m->nodal_circles);
-            panels[np].title = titles[np];
-            panels[np].value = v;
-            np++;
-        }
-    }
-    if (s == SQ_OK && np > 0) {
-        snprintf(name, sizeof name, "mode_shapes.%s", ext);
-        char *path = sq_cli_out_path(cli, name);
-        s = path ? sq_plot_annulus_grid(cli->ctx, path, r0, r1, nr, nt, panels, np) : SQ_ERR_IO;
-        free(path);
-    }
-    free(field);
-    return sq_cli_fail(cli, s);
-}
-
 static void print_table(const sq_mesh_rotor *model, const sq_mesh *mesh,
-                        const sq_fem_modes *modes)
+                        const sq_fem_result *modes)
 {
     const sq_disc *d = &model->disc;
     printf("Finite-element modes of the %s (%zu C3D%d elements, %zu nodes, %zu DOFs)\n",
@@ -121,12 +48,11 @@ static void print_table(const sq_mesh_rotor *model, const sq_mesh *mesh,
 int sq_modes_run_fe(sq_cli *cli)
 {
     sq_mesh_rotor model;
-    sq_mesh_rotor_load(cli->cfg, &model);
+    sq_fem_options opt;
+    sq_fem_config(cli->cfg, &model, &opt);
     int code = sq_cli_finish_config(cli);
     if (code)
         return code;
-    sq_fem_options opt;
-    sq_fem_defaults(&opt);
     if ((code = sq_cli_mode_range(cli, &opt.count, &opt.fmax_hz)))
         return code;
     sq_sparse_use_huge_pages(); /* before the first CHOLMOD call of this process */
@@ -134,12 +60,12 @@ int sq_modes_run_fe(sq_cli *cli)
     sq_status s = sq_mesh_rotor_build(cli->ctx, &model, &mesh);
     if (s != SQ_OK)
         return sq_cli_fail(cli, s);
-    sq_fem_modes modes;
-    s = sq_fem_modes_solve(cli->ctx, &mesh, &model.disc.material, &opt, &modes);
+    sq_fem_result modes;
+    s = sq_fem_run(cli->ctx, &mesh, &model.disc.material, &opt, &modes);
     if (s != SQ_OK) {
         sq_mesh_free(&mesh);
         code = sq_cli_fail(cli, s);
-        sq_fem_modes_free(&modes);
+        sq_fem_result_free(&modes);
         return code;
     }
     /* Every result is in hand: now the files. */
@@ -151,9 +77,7 @@ int sq_modes_run_fe(sq_cli *cli)
         s = sq_fem_write_vtu(cli->ctx, vtk, &mesh, &modes);
     code = sq_cli_fail(cli, s);
     if (!code && cli->out_dir)
-        code = write_csv(cli, &modes);
-    if (!code && cli->out_dir)
-        code = plot_shapes(cli, &mesh, &modes);
+        code = sq_cli_fail(cli, sq_fem_write(cli->ctx, cli->out_dir, &modes));
     if (!code && cli->json) {
         cJSON *doc = cJSON_CreateObject();
         cJSON_AddStringToObject(doc, "method", "fe");
@@ -172,7 +96,7 @@ int sq_modes_run_fe(sq_cli *cli)
     } else if (!code && sq_cli_human(cli)) {
         print_table(&model, &mesh, &modes);
     }
-    sq_fem_modes_free(&modes);
+    sq_fem_result_free(&modes);
     sq_mesh_free(&mesh);
     return code;
 }

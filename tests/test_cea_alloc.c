@@ -25,7 +25,7 @@ static sq_status analyse(sq_ctx *ctx, const char *text, const char *outdir, doub
     double nominal = 0.5;
     st = sq_cea_config_system(ctx, cfg, &sys, &nominal);
     sq_cea_options opt;
-    sq_cea_config_options(cfg, &opt, nominal);
+    sq_cea_config(cfg, nominal, &opt);
     if (st == SQ_OK)
         st = sq_config_finish(ctx, cfg);
     sq_config_free(cfg);

@@ -14,7 +14,7 @@
 #include "sq_test.h"
 
 /* Path 0: mesh, assembly and ARPACK (forced: the model is below the dense limit) of a
- * clamped 8-node ring, 72 DOFs.  Path 1: sq_fem_modes_solve of a free-free 8-node ring
+ * clamped 8-node ring, 72 DOFs.  Path 1: sq_fem_run of a free-free 8-node ring
  * (dense LAPACK, rigid-body modes apart, classification), 48 DOFs.  Lowest 3 frequencies in f. */
 static sq_status solve(sq_ctx *ctx, const sq_mesh_rotor *m, int path, double *f)
 {
@@ -26,13 +26,13 @@ static sq_status solve(sq_ctx *ctx, const sq_mesh_rotor *m, int path, double *f)
         sq_fem_options opt;
         sq_fem_defaults(&opt);
         opt.count = 3;
-        sq_fem_modes r;
-        s = sq_fem_modes_solve(ctx, &mesh, &m->disc.material, &opt, &r);
+        sq_fem_result r;
+        s = sq_fem_run(ctx, &mesh, &m->disc.material, &opt, &r);
         for (size_t i = 0; s == SQ_OK && i < 3; i++)
             f[i] = r.modes[i].frequency_hz;
         if (s == SQ_OK && r.rigid_count != 6)
             s = SQ_ERR_LIBRARY; /* counted as a failure below */
-        sq_fem_modes_free(&r);
+        sq_fem_result_free(&r);
     } else {
         sq_fem_system sys;
         sq_sparse_eigen_result er;

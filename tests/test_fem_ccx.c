@@ -39,12 +39,12 @@ static void compare(const char *dir, const char *name, const sq_mesh_rotor *mode
 {
     sq_ctx *ctx = sq_ctx_create();
     sq_mesh mesh;
-    sq_fem_modes modes;
+    sq_fem_result modes;
     SQ_CHECK_STATUS(sq_mesh_rotor_build(ctx, model, &mesh), SQ_OK, ctx);
     sq_fem_options opt;
     sq_fem_defaults(&opt);
     opt.count = count;
-    SQ_CHECK_STATUS(sq_fem_modes_solve(ctx, &mesh, &model->disc.material, &opt, &modes), SQ_OK,
+    SQ_CHECK_STATUS(sq_fem_run(ctx, &mesh, &model->disc.material, &opt, &modes), SQ_OK,
                     ctx);
     char path[1024], cmd[2048];
     snprintf(path, sizeof path, "%s/%s.inp", dir, name);
@@ -60,7 +60,7 @@ static void compare(const char *dir, const char *name, const sq_mesh_rotor *mode
     printf("%s: %zu DOFs, mode 1 %.6f Hz (ccx %.6f), mode %zu %.6f Hz (ccx %.6f)\n", name,
            modes.dofs, modes.modes[0].frequency_hz, f[0], n, modes.modes[n - 1].frequency_hz,
            f[n - 1]);
-    sq_fem_modes_free(&modes);
+    sq_fem_result_free(&modes);
     sq_mesh_free(&mesh);
     sq_ctx_free(ctx);
 }

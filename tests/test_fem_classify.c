@@ -52,8 +52,8 @@ int main(void)
     SQ_CHECK_STATUS(sq_mesh_rotor_build(ctx, &model, &mesh), SQ_OK, ctx);
     sq_fem_options opt;
     sq_fem_defaults(&opt);
-    sq_fem_modes md;
-    SQ_CHECK_STATUS(sq_fem_modes_solve(ctx, &mesh, &model.disc.material, &opt, &md), SQ_OK,
+    sq_fem_result md;
+    SQ_CHECK_STATUS(sq_fem_run(ctx, &mesh, &model.disc.material, &opt, &md), SQ_OK,
                     ctx);
     size_t nr = mesh.ring_nr, nz = mesh.ring_nz, nt = mesh.ring_nt, izmid = nz / 2;
     double *line = calloc(nt > nr ? nt : nr, sizeof *line);
@@ -106,7 +106,7 @@ int main(void)
     }
     SQ_CHECK(found == 2, "the in-plane n = 1 pair near 6.1 kHz, both listed");
     free(line);
-    sq_fem_modes_free(&md);
+    sq_fem_result_free(&md);
     sq_mesh_free(&mesh);
     sq_ctx_free(ctx);
     SQ_TEST_DONE();

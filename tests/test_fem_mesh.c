@@ -77,12 +77,12 @@ int main(void)
     m.mesh = (sq_mesh_options){2, 16, 1, 2};
     {
         sq_mesh mesh;
-        sq_fem_modes modes;
+        sq_fem_result modes;
         sq_fem_options opt;
         sq_fem_defaults(&opt);
         opt.count = 4;
         SQ_CHECK_STATUS(sq_mesh_rotor_build(ctx, &m, &mesh), SQ_OK, ctx);
-        SQ_CHECK_STATUS(sq_fem_modes_solve(ctx, &mesh, mat, &opt, &modes), SQ_OK, ctx);
+        SQ_CHECK_STATUS(sq_fem_run(ctx, &mesh, mat, &opt, &modes), SQ_OK, ctx);
         SQ_CHECK(modes.rigid_count == 6 && modes.count == 4, "six rigid modes set apart");
         for (size_t k = 0; k < modes.rigid_count; k++)
             SQ_CHECK(modes.rigid[k].frequency_hz < 1e-4 * modes.modes[0].frequency_hz,
@@ -90,12 +90,12 @@ int main(void)
         SQ_CHECK(modes.modes[0].family == SQ_FEM_OUT_OF_PLANE &&
                      modes.modes[0].nodal_diameters == 2 && modes.modes[1].nodal_diameters == 2,
                  "a free-free disc's first elastic pair is (2, 0) (Leissa SP-160, sec. 2.1)");
-        sq_fem_modes_free(&modes);
+        sq_fem_result_free(&modes);
         /* More modes than DOFs. */
         opt.count = 100000;
-        SQ_CHECK_STATUS(sq_fem_modes_solve(ctx, &mesh, mat, &opt, &modes), SQ_ERR_INPUT, ctx);
+        SQ_CHECK_STATUS(sq_fem_run(ctx, &mesh, mat, &opt, &modes), SQ_ERR_INPUT, ctx);
         SQ_CHECK(contains(sq_ctx_last_error(ctx), "DOFs"), "message names the DOFs");
-        sq_fem_modes_free(&modes);
+        sq_fem_result_free(&modes);
         sq_mesh_free(&mesh);
     }
 
@@ -144,7 +144,7 @@ int main(void)
         sq_mesh_free(&mesh);
     }
     sq_mesh_free(NULL);
-    sq_fem_modes_free(NULL);
+    sq_fem_result_free(NULL);
     sq_ctx_free(ctx);
     SQ_TEST_DONE();
 }

@@ -46,12 +46,12 @@ int main(void)
     for (int g = 0; g < 3; g++) {
         m.mesh = meshes[g];
         sq_mesh mesh;
-        sq_fem_modes modes;
+        sq_fem_result modes;
         SQ_CHECK_STATUS(sq_mesh_rotor_build(ctx, &m, &mesh), SQ_OK, ctx);
         sq_fem_options opt;
         sq_fem_defaults(&opt);
         opt.count = NMODES;
-        SQ_CHECK_STATUS(sq_fem_modes_solve(ctx, &mesh, &m.disc.material, &opt, &modes), SQ_OK,
+        SQ_CHECK_STATUS(sq_fem_run(ctx, &mesh, &m.disc.material, &opt, &modes), SQ_OK,
                         ctx);
         printf("mesh %ld x %ld x %ld (%zu DOFs):", meshes[g].radial_elements,
                meshes[g].circumferential_elements, meshes[g].thickness_elements, modes.dofs);
@@ -69,7 +69,7 @@ int main(void)
             err_prev[i] = err;
         }
         printf("\n");
-        sq_fem_modes_free(&modes);
+        sq_fem_result_free(&modes);
         sq_mesh_free(&mesh);
     }
     sq_ctx_free(ctx);

@@ -186,8 +186,10 @@ sq_status sq_cea_mode_shape(sq_ctx *ctx, const sq_cea_result *r, size_t step, si
 
 /* ---- configuration -------------------------------------------------------------------- */
 
-/* Read [cea] (analysis options) from a loaded config; keys documented in docs/cea.md. */
-void sq_cea_config_options(sq_config *cfg, sq_cea_options *opt, double default_mu_stop);
+/* [cea] (analysis options) from a loaded config, starting from sq_cea_defaults; keys in
+ * docs/cea.md.  mu_stop defaults to the model's nominal friction (sq_cea_config_system);
+ * modes to 20 when the section says method = full.  Problems are recorded in cfg. */
+void sq_cea_config(sq_config *cfg, double nominal_mu, sq_cea_options *opt);
 
 /* Build the system a config describes: [matrices] (Matrix Market files) or the disc-pad
  * model ([disc], [mesh], [pad inner]/[pad outer], [contact], [support]).  Problems are
@@ -197,11 +199,13 @@ sq_status sq_cea_config_system(sq_ctx *ctx, sq_config *cfg, sq_cea_system **out,
 
 /* ---- writers -------------------------------------------------------------------------- */
 
-/* CSV tables in dir: cea_modes.csv (every step and mode), cea_critical.csv (per track),
+/* dir (made when missing): CSV tables cea_modes.csv (every step and mode), cea_critical.csv (per track),
  * cea_basis.csv (reduced), cea_merge.csv (the zoom of every onset); and the plots
  * cea_frequency.png and cea_real.png (frequency and real part against mu, unstable points
  * highlighted), and, when there is an onset, cea_merge.png and cea_merge_real.png (the
  * first unstable track and its partner around the critical mu); .svg copies as sq_ctx_set_svg_copies asks. */
+sq_status sq_cea_write(sq_ctx *ctx, const char *dir, const sq_cea_result *r);
+/* The two halves of sq_cea_write: the tables, the plots. */
 sq_status sq_cea_write_tables(sq_ctx *ctx, const char *dir, const sq_cea_result *r);
 sq_status sq_cea_write_plots(sq_ctx *ctx, const char *dir, const sq_cea_result *r);
 

@@ -58,6 +58,8 @@ typedef struct {
 } sq_fem_mode;
 
 typedef struct {
+    const sq_mesh *mesh;     /* the mesh solved (the caller's, not copied: keep it while the
+                                result is written) */
     size_t nnodes;           /* mesh nodes */
     size_t dofs;             /* free DOFs solved for */
     size_t count;            /* elastic modes, ascending, both of each double pair */
@@ -66,7 +68,7 @@ typedef struct {
     size_t rigid_count;      /* free-free: the six rigid-body modes, reported apart */
     sq_fem_mode *rigid;
     double *rigid_shapes;    /* rigid_count x (3 nnodes) */
-} sq_fem_modes;
+} sq_fem_result;
 
 typedef struct {
     size_t count;            /* elastic modes wanted (default 20); with fmax_hz > 0 the lowest
@@ -76,11 +78,21 @@ typedef struct {
 } sq_fem_options;
 
 void sq_fem_defaults(sq_fem_options *opt);
+/* The configuration of the rotor's modal analysis: the rotor (sq_mesh_rotor_config: [disc],
+ * [material], [mesh], [hat]) and the options, sq_fem_defaults (no section of their own).
+ * Problems are recorded in cfg. */
+void sq_fem_config(sq_config *cfg, sq_mesh_rotor *model, sq_fem_options *opt);
 /* Assemble, solve, classify.  SQ_ERR_INPUT for more modes than DOFs; SQ_ERR_NOCONV with
- * out->count = the converged modes when ARPACK stops short. */
-sq_status sq_fem_modes_solve(sq_ctx *ctx, const sq_mesh *mesh, const sq_material *mat,
-                             const sq_fem_options *opt, sq_fem_modes *out);
-void sq_fem_modes_free(sq_fem_modes *modes);
+ * out->count = the converged modes when ARPACK stops short.  out is zeroed first; free it
+ * with sq_fem_result_free whatever the status. */
+sq_status sq_fem_run(sq_ctx *ctx, const sq_mesh *mesh, const sq_material *mat,
+                     const sq_fem_options *opt, sq_fem_result *out);
+void sq_fem_result_free(sq_fem_result *result);
+/* In dir (made when missing): modes.csv (mode, frequency_hz, family, nodal_diameters,
+ * nodal_circles, residual), and the axial displacement of each out-of-plane mode on the
+ * friction ring, mode_NN.png, the first nine side by side in mode_shapes.png (.svg copies
+ * as sq_ctx_set_svg_copies asks).  The result's mesh must still be alive. */
+sq_status sq_fem_write(sq_ctx *ctx, const char *dir, const sq_fem_result *result);
 
 /* Family, n and s of one displacement field (3 nnodes) from its ring lattice. */
 void sq_fem_classify(const sq_mesh *mesh, const double *u, sq_fem_mode *mode);
@@ -93,7 +105,7 @@ void sq_fem_ring_field(const sq_mesh *mesh, const double *u, size_t *nr, size_t 
 
 /* VTK XML unstructured grid with every mode shape as a point vector field. */
 sq_status sq_fem_write_vtu(sq_ctx *ctx, const char *path, const sq_mesh *mesh,
-                           const sq_fem_modes *modes);
+                           const sq_fem_result *modes);
 /* The same model as a CalculiX/Abaqus input deck with a *FREQUENCY step for nmodes. */
 sq_status sq_fem_write_inp(sq_ctx *ctx, const char *path, const sq_mesh *mesh,
                            const sq_material *mat, size_t nmodes);

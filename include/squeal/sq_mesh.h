@@ -49,8 +49,12 @@ typedef struct {
     sq_mesh_options mesh;  /* [mesh] */
 } sq_mesh_rotor;
 
-/* Read [disc], [material], [mesh] and [hat]; problems are recorded in cfg. */
-void sq_mesh_rotor_load(sq_config *cfg, sq_mesh_rotor *model);
+/* Every default of the rotor model: sq_mesh_defaults' mesh, no hat (clamp bolt_circle when
+ * one is enabled), the disc zeroed (its keys are required). */
+void sq_mesh_rotor_defaults(sq_mesh_rotor *model);
+/* Read [disc], [material], [mesh] and [hat], starting from sq_mesh_rotor_defaults; problems
+ * are recorded in cfg. */
+void sq_mesh_rotor_config(sq_config *cfg, sq_mesh_rotor *model);
 /* Check counts, order, edges and the hat geometry (exit-2 problems, with keys). */
 sq_status sq_mesh_rotor_check(sq_ctx *ctx, const sq_mesh_rotor *model);
 

@@ -7,6 +7,9 @@
 #include "sparse_shared.h"
 #include "squeal/sq_cea.h"
 
+/* The default of sq_cea_options.modes for a method (sq_cea_defaults', the config's). */
+size_t sq_cea_default_modes(sq_cea_method method);
+
 /* Dense column-major Y = A X for a CHOLMOD matrix A (n x n, stype 0) and X n x k. */
 void sq_cea_spmm(const cholmod_sparse *A, const double *X, size_t k, double *Y);
 

@@ -7,48 +7,50 @@
 #include "cea_impl.h"
 #include "squeal/sq_core.h"
 
-void sq_cea_config_options(sq_config *cfg, sq_cea_options *opt, double default_mu_stop)
+void sq_cea_config(sq_config *cfg, double nominal_mu, sq_cea_options *opt)
 {
     const char *sec = "cea";
     sq_cea_defaults(opt);
     sq_config_accept_section(cfg, sec);
     static const char *const methods[] = {"reduced", "full", NULL};
-    int method = 0;
-    sq_config_choice(cfg, sec, "method", &method, 0, 0, methods);
+    int method = opt->method == SQ_CEA_FULL;
+    sq_config_choice(cfg, sec, "method", &method, 0, method, methods);
     opt->method = method == 1 ? SQ_CEA_FULL : SQ_CEA_REDUCED;
     long modes = 0;
-    sq_config_int(cfg, sec, "modes", &modes, 0, opt->method == SQ_CEA_FULL ? 20 : 60, 1,
+    sq_config_int(cfg, sec, "modes", &modes, 0, (long)sq_cea_default_modes(opt->method), 1,
                   100000);
     opt->modes = (size_t)modes;
-    sq_config_real(cfg, sec, "basis_fmax_hz", &opt->basis_fmax_hz, SQ_NONNEGATIVE_OR(0, "Hz"));
-    sq_config_real(cfg, sec, "fmin_hz", &opt->fmin_hz, SQ_NONNEGATIVE_OR(0, "Hz"));
-    sq_config_real(cfg, sec, "fmax_hz", &opt->fmax_hz, SQ_NONNEGATIVE_OR(0, "Hz"));
+    sq_config_real(cfg, sec, "basis_fmax_hz", &opt->basis_fmax_hz,
+                   SQ_NONNEGATIVE_OR(opt->basis_fmax_hz, "Hz"));
+    sq_config_real(cfg, sec, "fmin_hz", &opt->fmin_hz, SQ_NONNEGATIVE_OR(opt->fmin_hz, "Hz"));
+    sq_config_real(cfg, sec, "fmax_hz", &opt->fmax_hz, SQ_NONNEGATIVE_OR(opt->fmax_hz, "Hz"));
     if (opt->fmax_hz > 0 && opt->fmin_hz > opt->fmax_hz)
         sq_config_problem(cfg, sec, "fmin_hz", "fmin_hz = %g Hz must be <= fmax_hz = %g Hz",
                           opt->fmin_hz, opt->fmax_hz);
     sq_config_real(cfg, sec, "mu_start", &opt->mu_start,
-                   (sq_real_spec){0, 0, 0, 10, 0, 0, ""});
+                   (sq_real_spec){0, opt->mu_start, 0, 10, 0, 0, ""});
+    /* The sweep ends at the model's nominal friction unless mu_stop says otherwise. */
     sq_config_real(cfg, sec, "mu_stop", &opt->mu_stop,
-                   (sq_real_spec){0, default_mu_stop, 0, 10, 0, 0, ""});
+                   (sq_real_spec){0, nominal_mu, 0, 10, 0, 0, ""});
     if (opt->mu_stop < opt->mu_start)
         sq_config_problem(cfg, sec, "mu_stop", "mu_stop = %g must be >= mu_start = %g",
                           opt->mu_stop, opt->mu_start);
     long count = 0;
-    sq_config_int(cfg, sec, "mu_count", &count, 0, 51, 2, 1000000);
+    sq_config_int(cfg, sec, "mu_count", &count, 0, (long)opt->mu_count, 2, 1000000);
     opt->mu_count = (size_t)count;
-    sq_config_real(cfg, sec, "shift", &opt->shift, SQ_ANY_OR(0, "1/s"));
+    sq_config_real(cfg, sec, "shift", &opt->shift, SQ_ANY_OR(opt->shift, "1/s"));
     long dense = 0;
-    sq_config_int(cfg, sec, "full_dense_max", &dense, 0, 500, 0, 20000);
+    sq_config_int(cfg, sec, "full_dense_max", &dense, 0, (long)opt->full_dense_max, 0, 20000);
     opt->full_dense_max = (size_t)dense;
     sq_config_real(cfg, sec, "mac_min", &opt->mac_min,
-                   (sq_real_spec){0, 0.5, 0, 1, 1, 0, ""});
+                   (sq_real_spec){0, opt->mac_min, 0, 1, 1, 0, ""});
     sq_config_real(cfg, sec, "stability_tol", &opt->stability_tol,
-                   (sq_real_spec){0, 1e-9, 0, 1e-2, 0, 0, ""});
+                   (sq_real_spec){0, opt->stability_tol, 0, 1e-2, 0, 0, ""});
     sq_config_real(cfg, sec, "mu_rtol", &opt->mu_rtol,
-                   (sq_real_spec){0, 1e-6, 1e-14, 0.1, 0, 0, ""});
-    sq_config_bool(cfg, sec, "refine", &opt->refine, 0, 1);
+                   (sq_real_spec){0, opt->mu_rtol, 1e-14, 0.1, 0, 0, ""});
+    sq_config_bool(cfg, sec, "refine", &opt->refine, 0, opt->refine);
     long merge = 0;
-    sq_config_int(cfg, sec, "merge_points", &merge, 0, 41, 0, 10000);
+    sq_config_int(cfg, sec, "merge_points", &merge, 0, (long)opt->merge_points, 0, 10000);
     opt->merge_points = (size_t)merge;
 }
 
@@ -67,7 +69,9 @@ sq_status sq_cea_config_system(sq_ctx *ctx, sq_config *cfg, sq_cea_system **out,
                                double *nominal_mu)
 {
     *out = NULL;
-    *nominal_mu = 0.5;
+    sq_cea_options defaults;
+    sq_cea_defaults(&defaults);
+    *nominal_mu = defaults.mu_stop; /* a [matrices] model has no friction of its own */
     if (!sq_config_has_section(cfg, "matrices")) {
         if (sq_config_count(cfg, "pad") == 0) {
             sq_config_problem(cfg, "matrices", NULL,

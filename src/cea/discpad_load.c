@@ -36,7 +36,7 @@ static void load_pad(sq_config *cfg, const char *sec, const sq_disc *d, sq_mesh_
 void sq_cea_discpad_load(sq_config *cfg, sq_cea_discpad *m)
 {
     memset(m, 0, sizeof *m);
-    sq_mesh_rotor_load(cfg, &m->disc);
+    sq_mesh_rotor_config(cfg, &m->disc);
     const sq_disc *d = &m->disc.disc;
     size_t np = sq_config_count(cfg, "pad");
     for (size_t i = 0; i < np; i++) {

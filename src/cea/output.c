@@ -303,3 +303,13 @@ sq_status sq_cea_write_plots(sq_ctx *ctx, const char *dir, const sq_cea_result *
     }
     return st;
 }
+
+sq_status sq_cea_write(sq_ctx *ctx, const char *dir, const sq_cea_result *r)
+{
+    sq_status st = sq_make_dirs(ctx, dir);
+    if (st == SQ_OK)
+        st = sq_cea_write_tables(ctx, dir, r);
+    if (st == SQ_OK)
+        st = sq_cea_write_plots(ctx, dir, r);
+    return st;
+}

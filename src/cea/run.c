@@ -7,6 +7,11 @@
 
 #include "cea_impl.h"
 
+size_t sq_cea_default_modes(sq_cea_method method)
+{
+    return method == SQ_CEA_FULL ? 20 : 60;
+}
+
 void sq_cea_defaults(sq_cea_options *opt)
 {
     memset(opt, 0, sizeof *opt);
@@ -14,7 +19,7 @@ void sq_cea_defaults(sq_cea_options *opt)
     opt->mu_stop = 0.5;
     opt->mu_count = 51;
     opt->method = SQ_CEA_REDUCED;
-    opt->modes = 60;
+    opt->modes = sq_cea_default_modes(opt->method);
     opt->shift = 0;
     opt->full_dense_max = 500;
     opt->mac_min = 0.5;
@@ -57,7 +62,7 @@ static sq_status check_options(sq_ctx *ctx, const sq_cea_options *o)
         return sq_error(ctx, SQ_ERR_INPUT, "cea: friction range %g to %g: need finite "
                         "mu_start <= mu_stop", o->mu_start, o->mu_stop);
     if (o->mu_count < 2 && !(o->mu_count == 1 && o->mu_start == o->mu_stop))
-        return sq_error(ctx, SQ_ERR_INPUT, "cea: a friction sweep needs COUNT >= 2 points "
+        return sq_error(ctx, SQ_ERR_INPUT, "cea: a friction sweep needs mu_count >= 2 points "
                         "(got %zu)", o->mu_count);
     if (o->modes < 1)
         return sq_error(ctx, SQ_ERR_INPUT, "cea: modes must be >= 1");

@@ -21,8 +21,8 @@ sq_status sq_cea_write_vtk(sq_ctx *ctx, const char *path, const sq_cea_system *s
                            const sq_cea_result *r, int phases)
 {
     if (sys->nnodes == 0 || !sys->coords)
-        return sq_error(ctx, SQ_ERR_INPUT, "cea: --vtk needs a model with geometry (the "
-                        "disc-pad model); a [matrices] model has none");
+        return sq_error(ctx, SQ_ERR_INPUT, "cea: mode shapes need a model with geometry "
+                        "(the disc-pad model); a [matrices] model has none");
     if (r->nsteps == 0)
         return sq_error(ctx, SQ_ERR_INPUT, "cea: no sweep step to write");
     if (phases < 1)

@@ -1,4 +1,4 @@
-/* modes.c: sq_fem_modes_solve: assemble, eigensolve (sq_eigen, shift-invert below the
+/* modes.c: sq_fem_run: assemble, eigensolve (sq_eigen, shift-invert below the
  * spectrum), expand to nodal displacements, set the free-free rigid-body modes apart and
  * classify the elastic ones. */
 #include <math.h>
@@ -9,13 +9,20 @@
 
 void sq_fem_defaults(sq_fem_options *opt)
 {
+    memset(opt, 0, sizeof *opt);
     opt->count = 20;
     opt->fmin_hz = 0;
     opt->fmax_hz = 0;
     opt->tol = 1e-12;
 }
 
-void sq_fem_modes_free(sq_fem_modes *m)
+void sq_fem_config(sq_config *cfg, sq_mesh_rotor *model, sq_fem_options *opt)
+{
+    sq_mesh_rotor_config(cfg, model);
+    sq_fem_defaults(opt);
+}
+
+void sq_fem_result_free(sq_fem_result *m)
 {
     if (!m)
         return;
@@ -28,7 +35,7 @@ void sq_fem_modes_free(sq_fem_modes *m)
 
 /* The lowest modes solved for `count`: keep those in [fmin, fmax] (ascending, so a
  * contiguous run), shapes with them. */
-static void keep_band(sq_fem_modes *out, size_t nd, double fmin, double fmax)
+static void keep_band(sq_fem_result *out, size_t nd, double fmin, double fmax)
 {
     size_t a = 0, b = out->count;
     while (a < b && out->modes[a].frequency_hz < fmin)
@@ -40,10 +47,11 @@ static void keep_band(sq_fem_modes *out, size_t nd, double fmin, double fmax)
     out->count = b - a;
 }
 
-sq_status sq_fem_modes_solve(sq_ctx *ctx, const sq_mesh *mesh, const sq_material *mat,
-                             const sq_fem_options *opt, sq_fem_modes *out)
+sq_status sq_fem_run(sq_ctx *ctx, const sq_mesh *mesh, const sq_material *mat,
+                             const sq_fem_options *opt, sq_fem_result *out)
 {
     memset(out, 0, sizeof *out);
+    out->mesh = mesh;
     sq_fem_system sys = {0};
     sq_sparse_eigen_result er = {0};
     sq_status st = sq_progress(ctx, 0, "assembly");
@@ -117,7 +125,7 @@ done:
     sq_sparse_eigen_result_free(&er);
     sq_fem_system_free(&sys);
     if (st != SQ_OK && st != SQ_ERR_NOCONV) {
-        sq_fem_modes_free(out);
+        sq_fem_result_free(out);
     } else if (st == SQ_OK) {
         st = sq_progress(ctx, 1, "eigensolution");
     }

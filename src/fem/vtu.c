@@ -16,7 +16,7 @@ static void field(FILE *f, const char *name, const double *u, size_t nn)
 }
 
 sq_status sq_fem_write_vtu(sq_ctx *ctx, const char *path, const sq_mesh *mesh,
-                           const sq_fem_modes *modes)
+                           const sq_fem_result *modes)
 {
     sq_output o;
     sq_status st = sq_output_open(ctx, path, &o);
