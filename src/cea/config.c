@@ -55,14 +55,18 @@ void sq_cea_config(sq_config *cfg, double nominal_mu, sq_cea_options *opt)
 }
 
 /* A file key's path: relative names are relative to the config file's directory. */
-static char *file_key(sq_config *cfg, const char *key, int required)
+static char *file_key(sq_ctx *ctx, sq_config *cfg, const char *key, int required, int *nomem)
 {
     const char *v = NULL;
     if (sq_config_string(cfg, "matrices", key, &v, required, NULL) <= 0 || !v || !*v)
         return NULL;
-    if (v[0] == '/')
-        return sq_strdup(v);
-    return sq_path_join(sq_config_dir(cfg), v);
+    char *path = v[0] == '/' ? sq_malloc(ctx, strlen(v) + 1, 1)
+                             : sq_path_join(sq_config_dir(cfg), v);
+    if (!path)
+        *nomem = 1;
+    else if (v[0] == '/')
+        memcpy(path, v, strlen(v) + 1);
+    return path;
 }
 
 sq_status sq_cea_config_system(sq_ctx *ctx, sq_config *cfg, sq_cea_system **out,
@@ -89,11 +93,14 @@ sq_status sq_cea_config_system(sq_ctx *ctx, sq_config *cfg, sq_cea_system **out,
         return sq_cea_discpad_build(ctx, &model, out);
     }
     size_t before = sq_config_problem_count(cfg);
-    char *paths[5] = {file_key(cfg, "mass", 1), file_key(cfg, "stiffness", 1),
-                      file_key(cfg, "damping", 0), file_key(cfg, "friction_stiffness", 0),
-                      file_key(cfg, "friction_damping", 0)};
-    sq_status st = SQ_ERR_INPUT;
-    if (sq_config_problem_count(cfg) == before) {
+    static const char *const keys[5] = {"mass", "stiffness", "damping", "friction_stiffness",
+                                        "friction_damping"};
+    char *paths[5];
+    int nomem = 0;
+    for (int i = 0; i < 5; i++)
+        paths[i] = file_key(ctx, cfg, keys[i], i < 2, &nomem);
+    sq_status st = nomem ? SQ_ERR_NOMEM : SQ_ERR_INPUT;
+    if (!nomem && sq_config_problem_count(cfg) == before) {
         sq_cea_matrix_files files = {paths[0], paths[1], paths[2], paths[3], paths[4]};
         st = sq_cea_read_matrices(ctx, &files, out);
         if (st != SQ_OK)
