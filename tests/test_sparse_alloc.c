@@ -1,6 +1,6 @@
 /* test_sparse_alloc.c: every error path of the sparse module frees what it allocated (DESIGN.md
  * convention 5): each allocation in turn is made to fail over the triplet assembler, the
- * triplet constructor, a Matrix Market read (examples/cea-2dof), y = A x and both
+ * triplet constructor, a Matrix Market read (a symmetric 2 x 2 file), y = A x and both
  * eigensolver paths (ARPACK with the block ordering, dense LAPACK); only SQ_OK or
  * SQ_ERR_NOMEM may come back, and the run that succeeds gives the numbers of a run without a
  * failing allocator.  ctest also runs it under valgrind (leaks fail). */
@@ -9,13 +9,14 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "squeal/sq_sparse.h"
 #include "sq_test.h"
 
 /* A fixed-fixed bar of N nodes (linear elements, unit properties): K and M assembled by the
  * builder in upper storage; lowest 3 eigenvalues (method) and the M-norm of the ones vector
- * in out[0..3]; the sum of the two-DOF example's mass matrix in out[4]. */
+ * in out[0..3]; the sum of the file's matrix (both triangles) in out[4]. */
 static sq_status run(sq_ctx *ctx, const char *mtx, size_t N, sq_sparse_eigen_method method,
                      double out[5])
 {
@@ -84,16 +85,14 @@ int main(void)
     /* One thread everywhere: valgrind serialises threads; memory is what is tested. */
     omp_set_num_threads(1);
     openblas_set_num_threads(1);
-    char mtx[1000];
-    const char *env = getenv("SQ_SOURCE_DIR");
-    snprintf(mtx, sizeof mtx, "%s", env ? env : __FILE__);
-    if (!env) {
-        char *cut = strstr(mtx, "/tests/test_sparse_alloc.c");
-        if (!cut)
-            SQ_TEST_SKIP("cannot locate the source tree (set SQ_SOURCE_DIR)");
-        *cut = '\0';
-    }
-    strncat(mtx, "/examples/cea-2dof/M.mtx", sizeof mtx - strlen(mtx) - 1);
+    char mtx[] = "/tmp/sq_sparse_alloc_XXXXXX";
+    int fd = mkstemp(mtx);
+    FILE *f = fd >= 0 ? fdopen(fd, "w") : NULL;
+    SQ_CHECK(f != NULL, "temporary Matrix Market file");
+    if (!f)
+        SQ_TEST_DONE();
+    fputs("%%MatrixMarket matrix coordinate real symmetric\n2 2 3\n1 1 2\n2 1 -1\n2 2 3\n", f);
+    fclose(f);
     sq_ctx *ctx = sq_ctx_create();
     sq_ctx_set_threads(ctx, 1);
     const size_t sizes[2] = {600, 40};
@@ -121,6 +120,7 @@ int main(void)
                failures);
         SQ_CHECK(done && failures > 8, "allocations failed (every stage), then succeeded");
     }
+    remove(mtx);
     sq_ctx_free(ctx);
     SQ_TEST_DONE();
 }

@@ -25,7 +25,8 @@ sq_status sq_cea_reduced_solve(sq_ctx *ctx, const double *Kr, const double *Cr,
 
 /* The modes of a real eigendecomposition (LAPACK dgeev: beta NULL; dggev: beta): one
  * s = scale (wr + i wi) / beta of each conjugate pair with omega > 0 and each real s > 0,
- * with the first dim rows of its vector (vr is n2 x n2).  Fills out's modes and vectors. */
+ * with the first dim rows of its vector (vr is n2 x n2).  Fills out's modes and vectors,
+ * finished (sq_cea_step_finish: by frequency, in band). */
 sq_status sq_cea_collect(sq_ctx *ctx, size_t n2, const double *wr, const double *wi,
                          const double *beta, const double *vr, size_t dim, double scale,
                          const sq_cea_options *opt, sq_cea_step *out);

@@ -192,8 +192,6 @@ static sq_status dense_solve(sq_ctx *ctx, sq_cea_system *sys, double mu,
         goto done;
     }
     st = sq_cea_collect(ctx, n2, ar, ai, be, vr, n, 1.0, opt, out);
-    if (st == SQ_OK)
-        st = sq_cea_step_finish(ctx, out, opt);
 done:
     free(A);
     free(B);

@@ -80,7 +80,7 @@ sq_status sq_cea_collect(sq_ctx *ctx, size_t n2, const double *wr, const double 
             j++; /* LAPACK stores a pair as consecutive columns (re, im) */
     }
     out->count = c;
-    return SQ_OK;
+    return sq_cea_step_finish(ctx, out, opt);
 }
 
 sq_status sq_cea_reduced_solve(sq_ctx *ctx, const double *Kr, const double *Cr,
@@ -123,10 +123,8 @@ sq_status sq_cea_reduced_solve(sq_ctx *ctx, const double *Kr, const double *Cr,
         goto done;
     }
     st = sq_cea_collect(ctx, n2, wr, wi, NULL, vr, N, w0, opt, out);
-    for (size_t c = 0; st == SQ_OK && c < out->count; c++)
+    for (size_t c = 0; st == SQ_OK && c < out->count; c++) /* a function of each vector */
         participation(&out->modes[c], out->vectors + c * N, N);
-    if (st == SQ_OK)
-        st = sq_cea_step_finish(ctx, out, opt);
 done:
     free(A);
     free(wr);
