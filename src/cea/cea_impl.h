@@ -90,7 +90,11 @@ typedef struct {
     double piston_stiffness, abutment_stiffness, caliper_damping; /* N/m, N/m, N s/m */
 } sq_cea_discpad;
 
-/* Read the disc-pad sections; problems recorded in cfg. */
+/* Every default of the disc-pad model (pads 40 deg of 10 mm lining on 5 mm backplate, a
+ * steel backplate, mu 0.4, 1 MPa, piston 1e8 N/m, abutment 1e7 N/m; docs/cea.md). */
+void sq_cea_discpad_defaults(sq_cea_discpad *model);
+/* Read the disc-pad sections, starting from sq_cea_discpad_defaults; problems recorded in
+ * cfg. */
 void sq_cea_discpad_load(sq_config *cfg, sq_cea_discpad *model);
 /* Mesh disc and pads, assemble M, K (with contact and supports), C and F. */
 sq_status sq_cea_discpad_build(sq_ctx *ctx, const sq_cea_discpad *model, sq_cea_system **out);

@@ -8,16 +8,17 @@
 static void load_pad(sq_config *cfg, const char *sec, const sq_disc *d, sq_mesh_pad *p)
 {
     p->enabled = 1;
-    sq_config_real(cfg, sec, "angle_deg", &p->angle_deg, SQ_ANY_OR(0, "deg"));
-    sq_config_real(cfg, sec, "arc_deg", &p->arc_deg, (sq_real_spec){0, 40, 0, 180, 1, 0, "deg"});
+    sq_config_real(cfg, sec, "angle_deg", &p->angle_deg, SQ_ANY_OR(p->angle_deg, "deg"));
+    sq_config_real(cfg, sec, "arc_deg", &p->arc_deg,
+                   (sq_real_spec){0, p->arc_deg, 0, 180, 1, 0, "deg"});
     int hb = sq_config_real(cfg, sec, "inner_radius", &p->inner_radius,
                             SQ_POSITIVE_OR(d->inner_radius, "m"));
     int ha = sq_config_real(cfg, sec, "outer_radius", &p->outer_radius,
                             SQ_POSITIVE_OR(d->outer_radius, "m"));
     sq_config_real(cfg, sec, "lining_thickness", &p->lining_thickness,
-                   SQ_POSITIVE_OR(0.01, "m"));
+                   SQ_POSITIVE_OR(p->lining_thickness, "m"));
     sq_config_real(cfg, sec, "backplate_thickness", &p->backplate_thickness,
-                   SQ_POSITIVE_OR(0.005, "m"));
+                   SQ_POSITIVE_OR(p->backplate_thickness, "m"));
     if (hb >= 0 && ha >= 0 && d->outer_radius > d->inner_radius) {
         double tol = 1e-9 * d->outer_radius;
         if (p->inner_radius < d->inner_radius - tol || p->inner_radius >= d->outer_radius)
@@ -33,9 +34,33 @@ static void load_pad(sq_config *cfg, const char *sec, const sq_disc *d, sq_mesh_
     }
 }
 
-void sq_cea_discpad_load(sq_config *cfg, sq_cea_discpad *m)
+void sq_cea_discpad_defaults(sq_cea_discpad *m)
 {
     memset(m, 0, sizeof *m);
+    sq_mesh_rotor_defaults(&m->disc);
+    for (int s = 0; s < 2; s++) {
+        sq_mesh_pad *p = &m->pads[s];
+        p->side = s ? 1 : -1;
+        p->angle_deg = 0;
+        p->arc_deg = 40;
+        /* inner_radius, outer_radius: the disc's, which only its config knows */
+        p->lining_thickness = 0.01;
+        p->backplate_thickness = 0.005;
+    }
+    m->backplate = (sq_material){210e9, 0.3, 7850}; /* steel */
+    m->normal_stiffness = 1e12; /* without a lining modulus; else E_lining / t_lining */
+    m->friction = 0.4;
+    m->friction_slope = 0;
+    m->rotation = 1;
+    m->pressure = 1e6;
+    m->piston_stiffness = 1e8;
+    m->abutment_stiffness = 1e7;
+    m->caliper_damping = 0;
+}
+
+void sq_cea_discpad_load(sq_config *cfg, sq_cea_discpad *m)
+{
+    sq_cea_discpad_defaults(m);
     sq_mesh_rotor_config(cfg, &m->disc);
     const sq_disc *d = &m->disc.disc;
     size_t np = sq_config_count(cfg, "pad");
@@ -48,35 +73,34 @@ void sq_cea_discpad_load(sq_config *cfg, sq_cea_discpad *m)
                               "[pad outer] (the z = thickness face)", sec);
             continue;
         }
-        m->pads[side].side = side ? 1 : -1;
         load_pad(cfg, sec, d, &m->pads[side]);
     }
     sq_material_load(cfg, "material lining", &m->lining);
-    if (sq_config_has_section(cfg, "material backplate")) {
+    if (sq_config_has_section(cfg, "material backplate"))
         sq_material_load(cfg, "material backplate", &m->backplate);
-    } else { /* steel */
-        m->backplate = (sq_material){210e9, 0.3, 7850};
-    }
     const char *c = "contact";
     sq_config_accept_section(cfg, c);
-    double t_l = m->pads[1].enabled ? m->pads[1].lining_thickness
-                                    : m->pads[0].enabled ? m->pads[0].lining_thickness : 0.01;
-    double kn_default = m->lining.youngs_modulus > 0 ? m->lining.youngs_modulus / t_l : 1e12;
+    /* the outer pad's lining, else the inner's (the default thickness without pads) */
+    double t_l = m->pads[1].enabled ? m->pads[1].lining_thickness : m->pads[0].lining_thickness;
+    double kn_default = m->lining.youngs_modulus > 0 ? m->lining.youngs_modulus / t_l
+                                                     : m->normal_stiffness;
     sq_config_real(cfg, c, "normal_stiffness", &m->normal_stiffness,
                    SQ_POSITIVE_OR(kn_default, "N/m^3"));
-    sq_config_real(cfg, c, "friction", &m->friction, (sq_real_spec){0, 0.4, 0, 10, 0, 0, ""});
-    sq_config_real(cfg, c, "friction_slope", &m->friction_slope, SQ_ANY_OR(0, "s/m"));
+    sq_config_real(cfg, c, "friction", &m->friction,
+                   (sq_real_spec){0, m->friction, 0, 10, 0, 0, ""});
+    sq_config_real(cfg, c, "friction_slope", &m->friction_slope,
+                   SQ_ANY_OR(m->friction_slope, "s/m"));
     static const char *const rot[] = {"ccw", "cw", NULL};
-    int r = 0;
-    sq_config_choice(cfg, c, "rotation", &r, 0, 0, rot);
+    int r = m->rotation > 0 ? 0 : 1;
+    sq_config_choice(cfg, c, "rotation", &r, 0, r, rot);
     m->rotation = r == 0 ? 1 : -1;
-    sq_config_real(cfg, c, "pressure", &m->pressure, SQ_NONNEGATIVE_OR(1e6, "Pa"));
+    sq_config_real(cfg, c, "pressure", &m->pressure, SQ_NONNEGATIVE_OR(m->pressure, "Pa"));
     const char *s = "support";
     sq_config_accept_section(cfg, s);
     sq_config_real(cfg, s, "piston_stiffness", &m->piston_stiffness,
-                   SQ_NONNEGATIVE_OR(1e8, "N/m"));
+                   SQ_NONNEGATIVE_OR(m->piston_stiffness, "N/m"));
     sq_config_real(cfg, s, "abutment_stiffness", &m->abutment_stiffness,
-                   SQ_NONNEGATIVE_OR(1e7, "N/m"));
+                   SQ_NONNEGATIVE_OR(m->abutment_stiffness, "N/m"));
     sq_config_real(cfg, s, "caliper_damping", &m->caliper_damping,
-                   SQ_NONNEGATIVE_OR(0, "N s/m"));
+                   SQ_NONNEGATIVE_OR(m->caliper_damping, "N s/m"));
 }
