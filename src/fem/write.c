@@ -19,10 +19,13 @@ static sq_status write_csv(sq_ctx *ctx, const char *dir, const sq_fem_result *mo
     }
     for (size_t i = 0; i < modes->count; i++) {
         const sq_fem_mode *m = &modes->modes[i];
-        double row[6] = {(double)(i + 1), m->frequency_hz, m->family, m->nodal_diameters,
-                         m->nodal_circles, m->residual};
-        for (int j = 0; j < 6; j++)
-            data[i * 6 + j] = row[j];
+        double *row = data + 6 * i;
+        row[0] = (double)(i + 1);
+        row[1] = m->frequency_hz;
+        row[2] = m->family;
+        row[3] = m->nodal_diameters;
+        row[4] = m->nodal_circles;
+        row[5] = m->residual;
     }
     sq_table t = {modes->count, 6, header, data};
     sq_status s = sq_csv_write(ctx, path, &t,

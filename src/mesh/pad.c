@@ -12,9 +12,9 @@ void sq_mesh_pad_mesh_free(sq_mesh_pad_mesh *p)
 {
     if (!p)
         return;
-    free(p->id);
-    free(p->xyz);
-    free(p->conn);
+    void *blocks[] = {p->id, p->xyz, p->conn};
+    for (size_t k = 0; k < sizeof blocks / sizeof blocks[0]; k++)
+        free(blocks[k]);
     memset(p, 0, sizeof *p);
 }
 

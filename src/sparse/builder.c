@@ -7,9 +7,10 @@
 #include "sparse_shared.h"
 
 struct sq_sparse_builder {
-    sq_ctx *ctx;         /* for the lists' allocations */
+    sq_ctx *ctx;         /* for the list's allocations */
     size_t nrow, ncol;
     size_t n, cap;
+    void *block;         /* one allocation: i (cap ints), j (cap ints), x (cap doubles) */
     int *i, *j;
     double *x;
     int failed;          /* an allocation failed: every later call says so */
@@ -29,24 +30,31 @@ sq_status sq_sparse_builder_create(sq_ctx *ctx, size_t nrow, size_t ncol,
 
 void sq_sparse_builder_free(sq_sparse_builder *b)
 {
-    if (!b)
-        return;
-    free(b->i);
-    free(b->j);
-    free(b->x);
+    if (b)
+        free(b->block);
     free(b);
 }
 
-/* Grow one array of the list to nc entries of size bytes; the old array is kept on failure. */
-static int grow(sq_ctx *ctx, void **a, size_t n, size_t nc, size_t size)
+/* Room for nc triplets (nc a multiple of 2, so the doubles stay aligned); the old list is
+ * kept on failure. */
+static int grow(sq_sparse_builder *b, size_t nc)
 {
-    void *b = sq_calloc(ctx, nc, size);
-    if (!b)
+    char *block = sq_calloc(b->ctx, nc, 2 * sizeof(int) + sizeof(double));
+    if (!block)
         return 0;
-    if (n)
-        memcpy(b, *a, n * size);
-    free(*a);
-    *a = b;
+    int *i = (int *)block, *j = i + nc;
+    double *x = (double *)(j + nc);
+    if (b->n) {
+        memcpy(i, b->i, b->n * sizeof *i);
+        memcpy(j, b->j, b->n * sizeof *j);
+        memcpy(x, b->x, b->n * sizeof *x);
+    }
+    free(b->block);
+    b->block = block;
+    b->i = i;
+    b->j = j;
+    b->x = x;
+    b->cap = nc;
     return 1;
 }
 
@@ -56,15 +64,9 @@ sq_status sq_sparse_builder_add(sq_sparse_builder *b, long i, long j, double x)
         return SQ_ERR_NOMEM;
     if (i < 0 || j < 0 || x == 0)
         return SQ_OK; /* a constrained DOF (-1) takes no entry */
-    if (b->n == b->cap) {
-        size_t nc = b->cap ? 2 * b->cap : 4096;
-        if (!grow(b->ctx, (void **)&b->i, b->n, nc, sizeof *b->i) ||
-            !grow(b->ctx, (void **)&b->j, b->n, nc, sizeof *b->j) ||
-            !grow(b->ctx, (void **)&b->x, b->n, nc, sizeof *b->x)) {
-            b->failed = 1;
-            return SQ_ERR_NOMEM;
-        }
-        b->cap = nc;
+    if (b->n == b->cap && !grow(b, b->cap ? 2 * b->cap : 4096)) {
+        b->failed = 1;
+        return SQ_ERR_NOMEM;
     }
     b->i[b->n] = (int)i;
     b->j[b->n] = (int)j;
