@@ -1,6 +1,7 @@
 /* sq_fem.h: finite-element modal analysis of the rotor on an sq_mesh: 8-node and 20-node
  * isoparametric solid elements (equal to CalculiX's C3D8 and C3D20), sparse assembly, modes
- * by the sparse module's eigensolver, mode classification, VTK and CalculiX/Abaqus output. */
+ * by the sparse module's eigensolver, mode classification, quadrilateral face integrals,
+ * the modes' table and plots, VTK and CalculiX/Abaqus output. */
 #ifndef SQ_FEM_H
 #define SQ_FEM_H
 
