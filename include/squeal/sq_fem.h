@@ -1,6 +1,7 @@
 /* sq_fem.h: finite-element modal analysis of the rotor on an sq_mesh: 8-node and 20-node
  * isoparametric solid elements (equal to CalculiX's C3D8 and C3D20), sparse assembly, modes
- * by the sparse module's eigensolver, mode classification, VTK and CalculiX/Abaqus output. */
+ * by the sparse module's eigensolver, mode classification, quadrilateral face integrals,
+ * the modes' table and plots, VTK and CalculiX/Abaqus output. */
 #ifndef SQ_FEM_H
 #define SQ_FEM_H
 
@@ -9,15 +10,11 @@
 #include "sq_core.h"
 #include "sq_mesh.h"
 #include "sq_model.h"
+#include "sq_sparse.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-/* CHOLMOD's matrix types (cholmod.h), declared so that users of this header that never touch
- * the assembled matrices need not see SuiteSparse (C11 allows the repeated typedef). */
-typedef struct cholmod_sparse_struct cholmod_sparse;
-typedef struct cholmod_common_struct cholmod_common;
 
 /* Element matrices of one hexahedron (8 or 20 nodes, xyz 3 * nn): stiffness and consistent
  * mass, each (3 nn) x (3 nn) column-major with DOF 3 a + i = node a, direction i, by full
@@ -25,16 +22,24 @@ typedef struct cholmod_common_struct cholmod_common;
 sq_status sq_fem_element(sq_ctx *ctx, int nn, const double *xyz, const sq_material *mat,
                          double *Ke, double *Me);
 
+/* Shape functions N[a] and their derivatives Nu[a], Nv[a] of a 4- or 8-node quadrilateral
+ * face (nf) at natural coordinates (u, v), node order of sq_mesh_quad_nodes. */
+void sq_fem_quad_shape(int nf, double u, double v, double *N, double *Nu, double *Nv);
+/* The face matrix S_ab = int N_a N_b dA (nf x nf, column-major) of a face with node
+ * coordinates X (3 per node, m), by 3x3 Gauss; returns the face's area, m^2. */
+double sq_fem_face_matrix(int nf, const double *X, double *S);
+
 /* The assembled system: K and M over the free DOFs, upper triangle (stype 1). */
 typedef struct {
     size_t ndof;             /* free DOFs */
     int *dof;                /* 3 * nnodes: equation of (node, direction), -1 when fixed */
-    cholmod_sparse *K, *M;   /* N/m, kg */
+    sq_sparse *K, *M;        /* N/m, kg (storage SQ_SPARSE_UPPER) */
 } sq_fem_system;
 
+/* out is zeroed first; free it with sq_fem_system_free whatever the status. */
 sq_status sq_fem_assemble(sq_ctx *ctx, const sq_mesh *mesh, const sq_material *mat,
-                          cholmod_common *cc, sq_fem_system *out);
-void sq_fem_system_free(sq_fem_system *sys, cholmod_common *cc);
+                          sq_fem_system *out);
+void sq_fem_system_free(sq_fem_system *sys);
 
 typedef enum {
     SQ_FEM_OUT_OF_PLANE,
@@ -54,6 +59,8 @@ typedef struct {
 } sq_fem_mode;
 
 typedef struct {
+    const sq_mesh *mesh;     /* the mesh solved (the caller's, not copied: keep it while the
+                                result is written) */
     size_t nnodes;           /* mesh nodes */
     size_t dofs;             /* free DOFs solved for */
     size_t count;            /* elastic modes, ascending, both of each double pair */
@@ -62,7 +69,7 @@ typedef struct {
     size_t rigid_count;      /* free-free: the six rigid-body modes, reported apart */
     sq_fem_mode *rigid;
     double *rigid_shapes;    /* rigid_count x (3 nnodes) */
-} sq_fem_modes;
+} sq_fem_result;
 
 typedef struct {
     size_t count;            /* elastic modes wanted (default 20); with fmax_hz > 0 the lowest
@@ -72,11 +79,21 @@ typedef struct {
 } sq_fem_options;
 
 void sq_fem_defaults(sq_fem_options *opt);
+/* The configuration of the rotor's modal analysis: the rotor (sq_mesh_rotor_config: [disc],
+ * [material], [mesh], [hat]) and the options, sq_fem_defaults (no section of their own).
+ * Problems are recorded in cfg. */
+void sq_fem_config(sq_config *cfg, sq_mesh_rotor *model, sq_fem_options *opt);
 /* Assemble, solve, classify.  SQ_ERR_INPUT for more modes than DOFs; SQ_ERR_NOCONV with
- * out->count = the converged modes when ARPACK stops short. */
-sq_status sq_fem_modes_solve(sq_ctx *ctx, const sq_mesh *mesh, const sq_material *mat,
-                             const sq_fem_options *opt, sq_fem_modes *out);
-void sq_fem_modes_free(sq_fem_modes *modes);
+ * out->count = the converged modes when ARPACK stops short.  out is zeroed first; free it
+ * with sq_fem_result_free whatever the status. */
+sq_status sq_fem_run(sq_ctx *ctx, const sq_mesh *mesh, const sq_material *mat,
+                     const sq_fem_options *opt, sq_fem_result *out);
+void sq_fem_result_free(sq_fem_result *result);
+/* In dir (made when missing): modes.csv (mode, frequency_hz, family, nodal_diameters,
+ * nodal_circles, residual), and the axial displacement of each out-of-plane mode on the
+ * friction ring, mode_NN.png, the first nine side by side in mode_shapes.png (.svg copies
+ * as sq_ctx_set_svg_copies asks).  The result's mesh must still be alive. */
+sq_status sq_fem_write(sq_ctx *ctx, const char *dir, const sq_fem_result *result);
 
 /* Family, n and s of one displacement field (3 nnodes) from its ring lattice. */
 void sq_fem_classify(const sq_mesh *mesh, const double *u, sq_fem_mode *mode);
@@ -89,7 +106,7 @@ void sq_fem_ring_field(const sq_mesh *mesh, const double *u, size_t *nr, size_t 
 
 /* VTK XML unstructured grid with every mode shape as a point vector field. */
 sq_status sq_fem_write_vtu(sq_ctx *ctx, const char *path, const sq_mesh *mesh,
-                           const sq_fem_modes *modes);
+                           const sq_fem_result *modes);
 /* The same model as a CalculiX/Abaqus input deck with a *FREQUENCY step for nmodes. */
 sq_status sq_fem_write_inp(sq_ctx *ctx, const char *path, const sq_mesh *mesh,
                            const sq_material *mat, size_t nmodes);

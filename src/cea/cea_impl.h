@@ -4,9 +4,11 @@
 
 #include <complex.h>
 
-#include <cholmod.h>
-
+#include "sparse_shared.h"
 #include "squeal/sq_cea.h"
+
+/* The default of sq_cea_options.modes for a method (sq_cea_defaults', the config's). */
+size_t sq_cea_default_modes(sq_cea_method method);
 
 /* Dense column-major Y = A X for a CHOLMOD matrix A (n x n, stype 0) and X n x k. */
 void sq_cea_spmm(const cholmod_sparse *A, const double *X, size_t k, double *Y);
@@ -23,7 +25,8 @@ sq_status sq_cea_reduced_solve(sq_ctx *ctx, const double *Kr, const double *Cr,
 
 /* The modes of a real eigendecomposition (LAPACK dgeev: beta NULL; dggev: beta): one
  * s = scale (wr + i wi) / beta of each conjugate pair with omega > 0 and each real s > 0,
- * with the first dim rows of its vector (vr is n2 x n2).  Fills out's modes and vectors. */
+ * with the first dim rows of its vector (vr is n2 x n2).  Fills out's modes and vectors,
+ * finished (sq_cea_step_finish: by frequency, in band). */
 sq_status sq_cea_collect(sq_ctx *ctx, size_t n2, const double *wr, const double *wi,
                          const double *beta, const double *vr, size_t dim, double scale,
                          const sq_cea_options *opt, sq_cea_step *out);
@@ -75,19 +78,9 @@ double sq_cea_now(void);
 
 #include "squeal/sq_fem.h"
 
-/* One pad: a lining (friction material, against the disc) and a steel backplate, an
- * annular sector snapped to the disc mesh's element lines. */
-typedef struct {
-    int enabled;
-    int side;                  /* +1: on the face z = h ([pad outer]); -1: z = 0 ([pad inner]) */
-    double angle_deg, arc_deg; /* centre and extent of the arc, degrees */
-    double inner_radius, outer_radius; /* m */
-    double lining_thickness, backplate_thickness; /* m */
-} sq_cea_pad;
-
 typedef struct {
     sq_mesh_rotor disc;         /* [disc], [material], [mesh] (and [hat]) */
-    sq_cea_pad pads[2];        /* inner (z = 0 side), outer (z = h side) */
+    sq_mesh_pad pads[2];        /* inner (z = 0 side), outer (z = h side) */
     sq_material lining, backplate;
     double normal_stiffness;   /* contact penalty, N/m^3 (pressure per unit gap) */
     double friction;           /* nominal mu */
@@ -97,7 +90,11 @@ typedef struct {
     double piston_stiffness, abutment_stiffness, caliper_damping; /* N/m, N/m, N s/m */
 } sq_cea_discpad;
 
-/* Read the disc-pad sections; problems recorded in cfg. */
+/* Every default of the disc-pad model (pads 40 deg of 10 mm lining on 5 mm backplate, a
+ * steel backplate, mu 0.4, 1 MPa, piston 1e8 N/m, abutment 1e7 N/m; docs/cea.md). */
+void sq_cea_discpad_defaults(sq_cea_discpad *model);
+/* Read the disc-pad sections, starting from sq_cea_discpad_defaults; problems recorded in
+ * cfg. */
 void sq_cea_discpad_load(sq_config *cfg, sq_cea_discpad *model);
 /* Mesh disc and pads, assemble M, K (with contact and supports), C and F. */
 sq_status sq_cea_discpad_build(sq_ctx *ctx, const sq_cea_discpad *model, sq_cea_system **out);

@@ -5,9 +5,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <cblas.h> /* OpenBLAS: openblas_get/set_num_threads */
-
 #include "cea_impl.h"
+
+size_t sq_cea_default_modes(sq_cea_method method)
+{
+    return method == SQ_CEA_FULL ? 20 : 60;
+}
 
 void sq_cea_defaults(sq_cea_options *opt)
 {
@@ -16,7 +19,7 @@ void sq_cea_defaults(sq_cea_options *opt)
     opt->mu_stop = 0.5;
     opt->mu_count = 51;
     opt->method = SQ_CEA_REDUCED;
-    opt->modes = 60;
+    opt->modes = sq_cea_default_modes(opt->method);
     opt->shift = 0;
     opt->full_dense_max = 500;
     opt->mac_min = 0.5;
@@ -59,7 +62,7 @@ static sq_status check_options(sq_ctx *ctx, const sq_cea_options *o)
         return sq_error(ctx, SQ_ERR_INPUT, "cea: friction range %g to %g: need finite "
                         "mu_start <= mu_stop", o->mu_start, o->mu_stop);
     if (o->mu_count < 2 && !(o->mu_count == 1 && o->mu_start == o->mu_stop))
-        return sq_error(ctx, SQ_ERR_INPUT, "cea: a friction sweep needs COUNT >= 2 points "
+        return sq_error(ctx, SQ_ERR_INPUT, "cea: a friction sweep needs mu_count >= 2 points "
                         "(got %zu)", o->mu_count);
     if (o->modes < 1)
         return sq_error(ctx, SQ_ERR_INPUT, "cea: modes must be >= 1");
@@ -202,10 +205,10 @@ sq_status sq_cea_run(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *opt,
     size_t cap = 0;
     /* The reduced sweep is many small dense dgeev (2N x 2N): waking BLAS threads for each
      * costs more than they save (bench/cea_sweep.sh: sweep 14.2 s on 2 threads, 8.3 s on 1). */
-    int blas_threads = openblas_get_num_threads();
+    sq_sparse_threads threads;
     int one_thread = opt->method == SQ_CEA_REDUCED && 2 * s.N <= 1000;
     if (one_thread)
-        openblas_set_num_threads(1);
+        sq_sparse_threads_set_blas(&threads, 1);
     /* Full-space vectors are n long: keep them all only while that stays modest, else only
      * the previous step's (for tracking). */
     int keep_all = opt->method == SQ_CEA_REDUCED ||
@@ -252,7 +255,7 @@ sq_status sq_cea_run(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *opt,
         st = sq_cea_merges(ctx, &s, r);
     r->time_merge_s = sq_cea_now() - t2;
     if (one_thread)
-        openblas_set_num_threads(blas_threads);
+        sq_sparse_threads_restore(&threads);
     r->time_sweep_s = sq_cea_now() - t1;
     for (int m = 0; m < 4; m++)
         free(s.proj[m]);

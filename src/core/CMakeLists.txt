@@ -1,1 +1,1 @@
-sq_module(core LIBS PkgConfig::INIH PkgConfig::FFTW Threads::Threads)
+sq_module(core LIBS PkgConfig::INIH PkgConfig::FFTW PkgConfig::GSL Threads::Threads)

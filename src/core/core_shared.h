@@ -13,6 +13,11 @@
 void sq_fftw_planner_lock(void);
 void sq_fftw_planner_unlock(void);
 
+/* GSL's error handler off, once for the process (it is one global pointer): GSL routines
+ * then return error codes, which every caller checks, instead of aborting.  Call before
+ * using GSL; cheap after the first call. */
+void sq_gsl_errors_off(void);
+
 /* The one windowed spectrum of the library: the one-sided amplitude spectrum of the n
  * samples x[0], x[stride], ... (time step dt, s) minus `offset`, under a periodic Hann
  * window whose coherent gain 1/2 is undone, so that a sinusoid of amplitude A reads A at

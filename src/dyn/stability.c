@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core_shared.h"
 #include "dyn_impl.h"
 
 void sq_dyn_stability_defaults(sq_dyn_stability_options *opt)
@@ -49,11 +50,6 @@ static int slide(dyn_sys *S, const double *y, unsigned char *mode, signed char *
     return dyn_accel(S, 0, y, mode, dir, a);
 }
 
-static void gsl_quiet(void)
-{
-    gsl_set_error_handler_off(); /* the library reports errors; GSL must not abort */
-}
-
 /* Minimum-norm least-squares solution of the n x n system J x = b (J row-major, destroyed;
  * b replaced by x), singular values below 1e-12 of the largest taken as zero (LAPACK
  * dgelsd's rcond).  GSL's SVD (with its own reference BLAS) rather than dgelsd: dgelsd's
@@ -62,8 +58,7 @@ static void gsl_quiet(void)
 static int min_norm_solve(int n, double *J, double *b, double *V, double *s, double *work,
                           double *x)
 {
-    static pthread_once_t once = PTHREAD_ONCE_INIT;
-    pthread_once(&once, gsl_quiet);
+    sq_gsl_errors_off();
     gsl_matrix_view U = gsl_matrix_view_array(J, (size_t)n, (size_t)n);
     gsl_matrix_view Vm = gsl_matrix_view_array(V, (size_t)n, (size_t)n);
     gsl_vector_view sv = gsl_vector_view_array(s, (size_t)n),

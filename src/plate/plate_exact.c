@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core_shared.h"
 #include "plate_impl.h"
 
 void sq_plate_result_free(sq_plate_result *m)
@@ -347,7 +348,7 @@ static void result_init(sq_plate_result *out, const sq_disc *d)
     memset(out, 0, sizeof *out);
     out->disc = *d;
     out->has_shapes = 1;
-    gsl_set_error_handler_off(); /* the library reports errors; GSL must not abort */
+    sq_gsl_errors_off(); /* the library reports errors; GSL must not abort */
 }
 
 sq_status sq_plate_run(sq_ctx *ctx, const sq_disc *d, const sq_plate_options *opt,
