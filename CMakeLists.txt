@@ -52,7 +52,9 @@ function(sq_module name)
   cmake_parse_arguments(M "" "" "DEPENDS;LIBS" ${ARGN})
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
   add_library(sqm_${name} OBJECT ${srcs})
-  set_target_properties(sqm_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  # Hidden by default: libsqueal exports only what the public headers mark SQ_API.
+  set_target_properties(sqm_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON
+    C_VISIBILITY_PRESET hidden)
   target_include_directories(sqm_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include
     PRIVATE ${PROJECT_SOURCE_DIR}/src)
   foreach(d ${M_DEPENDS})
@@ -112,7 +114,9 @@ foreach(t squeal squeal_static)
   target_include_directories(${t} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 endforeach()
-set_target_properties(squeal PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+set_target_properties(squeal PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
+  LINK_DEPENDS ${PROJECT_SOURCE_DIR}/src/libsqueal.map)
+target_link_options(squeal PRIVATE "LINKER:--version-script=${PROJECT_SOURCE_DIR}/src/libsqueal.map")
 set_target_properties(squeal_static PROPERTIES OUTPUT_NAME squeal)
 
 # The command-line tool: a thin client of the library.

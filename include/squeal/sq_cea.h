@@ -44,8 +44,8 @@ typedef struct {
 
 /* A zeroed system (no matrices yet): set M, K (and C, F, G) to matrices the system then
  * owns, and check it with sq_cea_system_check.  Free with sq_cea_system_free (NULL ok). */
-sq_status sq_cea_system_create(sq_ctx *ctx, sq_cea_system **out);
-void sq_cea_system_free(sq_cea_system *sys);
+SQ_API sq_status sq_cea_system_create(sq_ctx *ctx, sq_cea_system **out);
+SQ_API void sq_cea_system_free(sq_cea_system *sys);
 
 /* Matrix Market files of the [matrices] path; damping, friction_damping may be NULL. */
 typedef struct {
@@ -55,11 +55,11 @@ typedef struct {
 /* Read the matrices (sq_sparse_read) and validate them (files present, square, equal
  * sizes, finite entries, M symmetric positive definite).  SQ_ERR_INPUT / SQ_ERR_IO with the
  * file name in the detail. */
-sq_status sq_cea_read_matrices(sq_ctx *ctx, const sq_cea_matrix_files *files,
+SQ_API sq_status sq_cea_read_matrices(sq_ctx *ctx, const sq_cea_matrix_files *files,
                                sq_cea_system **out);
 
 /* Validate a system built in memory (same checks as sq_cea_read_matrices). */
-sq_status sq_cea_system_check(sq_ctx *ctx, sq_cea_system *sys);
+SQ_API sq_status sq_cea_system_check(sq_ctx *ctx, sq_cea_system *sys);
 
 /* ---- analysis options ----------------------------------------------------------------- */
 
@@ -91,7 +91,7 @@ typedef struct {
                                   (default 41) */
 } sq_cea_options;
 
-void sq_cea_defaults(sq_cea_options *opt);
+SQ_API void sq_cea_defaults(sq_cea_options *opt);
 
 /* ---- results -------------------------------------------------------------------------- */
 
@@ -174,14 +174,14 @@ typedef struct {
 
 /* Run the whole analysis: basis (reduced), the sweep, tracking and critical mu.
  * result is zeroed first; free it with sq_cea_result_free whatever the status. */
-sq_status sq_cea_run(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *opt,
+SQ_API sq_status sq_cea_run(sq_ctx *ctx, sq_cea_system *sys, const sq_cea_options *opt,
                      sq_cea_result *result);
-void sq_cea_result_free(sq_cea_result *r);
+SQ_API void sq_cea_result_free(sq_cea_result *r);
 
 /* Physical displacement shape (length n, complex) of a mode of a step, normalised to a
  * largest component of 1 (real).  Reduced results only (full-space results keep the
  * physical vectors themselves in step->vectors). */
-sq_status sq_cea_mode_shape(sq_ctx *ctx, const sq_cea_result *r, size_t step, size_t mode,
+SQ_API sq_status sq_cea_mode_shape(sq_ctx *ctx, const sq_cea_result *r, size_t step, size_t mode,
                             double complex *shape);
 
 /* ---- configuration -------------------------------------------------------------------- */
@@ -189,12 +189,12 @@ sq_status sq_cea_mode_shape(sq_ctx *ctx, const sq_cea_result *r, size_t step, si
 /* [cea] (analysis options) from a loaded config, starting from sq_cea_defaults; keys in
  * docs/cea.md.  mu_stop defaults to the model's nominal friction (sq_cea_config_system);
  * modes to 20 when the section says method = full.  Problems are recorded in cfg. */
-void sq_cea_config(sq_config *cfg, double nominal_mu, sq_cea_options *opt);
+SQ_API void sq_cea_config(sq_config *cfg, double nominal_mu, sq_cea_options *opt);
 
 /* Build the system a config describes: [matrices] (Matrix Market files) or the disc-pad
  * model ([disc], [mesh], [pad inner]/[pad outer], [contact], [support]).  Problems are
  * recorded in cfg; returns SQ_ERR_INPUT after sq_config_finish-style checks elsewhere. */
-sq_status sq_cea_config_system(sq_ctx *ctx, sq_config *cfg, sq_cea_system **out,
+SQ_API sq_status sq_cea_config_system(sq_ctx *ctx, sq_config *cfg, sq_cea_system **out,
                                double *nominal_mu);
 
 /* ---- writers -------------------------------------------------------------------------- */
@@ -204,15 +204,15 @@ sq_status sq_cea_config_system(sq_ctx *ctx, sq_config *cfg, sq_cea_system **out,
  * cea_frequency.png and cea_real.png (frequency and real part against mu, unstable points
  * highlighted), and, when there is an onset, cea_merge.png and cea_merge_real.png (the
  * first unstable track and its partner around the critical mu); .svg copies as sq_ctx_set_svg_copies asks. */
-sq_status sq_cea_write(sq_ctx *ctx, const char *dir, const sq_cea_result *r);
+SQ_API sq_status sq_cea_write(sq_ctx *ctx, const char *dir, const sq_cea_result *r);
 /* The two halves of sq_cea_write: the tables, the plots. */
-sq_status sq_cea_write_tables(sq_ctx *ctx, const char *dir, const sq_cea_result *r);
-sq_status sq_cea_write_plots(sq_ctx *ctx, const char *dir, const sq_cea_result *r);
+SQ_API sq_status sq_cea_write_tables(sq_ctx *ctx, const char *dir, const sq_cea_result *r);
+SQ_API sq_status sq_cea_write_plots(sq_ctx *ctx, const char *dir, const sq_cea_result *r);
 
 /* VTK unstructured grid (.vtu) with the complex mode shapes of the unstable modes at the
  * step of largest instability index, each at `phases` phases of one period (point fields
  * "mode<k>_<f>Hz_phase<deg>").  The system must have geometry. */
-sq_status sq_cea_write_vtk(sq_ctx *ctx, const char *path, const sq_cea_system *sys,
+SQ_API sq_status sq_cea_write_vtk(sq_ctx *ctx, const char *path, const sq_cea_system *sys,
                            const sq_cea_result *r, int phases);
 
 #ifdef __cplusplus

@@ -14,6 +14,14 @@ extern "C" {
 
 #define SQ_VERSION "0.1.0"
 
+/* SQ_API marks the public API: libsqueal is built with hidden visibility, so only what the
+ * public headers declare with it is exported. */
+#if defined(__GNUC__)
+#define SQ_API __attribute__((visibility("default")))
+#else
+#define SQ_API
+#endif
+
 /* pi, the one definition every module uses (M_PI is POSIX, not C11). */
 #define SQ_PI 3.14159265358979323846
 
@@ -38,9 +46,9 @@ typedef enum {
 } sq_status;
 
 /* Fixed English text for a status; never NULL. */
-const char *sq_strerror(sq_status status);
+SQ_API const char *sq_strerror(sq_status status);
 /* Exit code the command-line tool uses for a status: 0, 1 (numerical) or 2 (bad input). */
-int sq_status_exit_code(sq_status status);
+SQ_API int sq_status_exit_code(sq_status status);
 
 typedef enum { SQ_LOG_DEBUG, SQ_LOG_INFO, SQ_LOG_WARNING } sq_log_level;
 
@@ -53,48 +61,48 @@ typedef sq_status (*sq_progress_fn)(double fraction, const char *stage, void *us
  * One context per thread of analyses; the library keeps no other mutable state. */
 typedef struct sq_ctx sq_ctx;
 
-sq_ctx *sq_ctx_create(void);
-void sq_ctx_free(sq_ctx *ctx);
-void sq_ctx_set_log(sq_ctx *ctx, sq_log_fn fn, void *user);
-void sq_ctx_set_progress(sq_ctx *ctx, sq_progress_fn fn, void *user);
+SQ_API sq_ctx *sq_ctx_create(void);
+SQ_API void sq_ctx_free(sq_ctx *ctx);
+SQ_API void sq_ctx_set_log(sq_ctx *ctx, sq_log_fn fn, void *user);
+SQ_API void sq_ctx_set_progress(sq_ctx *ctx, sq_progress_fn fn, void *user);
 /* Threads used by parallel loops (OpenMP); 0 = the OpenMP default. */
-void sq_ctx_set_threads(sq_ctx *ctx, int threads);
-int sq_ctx_threads(const sq_ctx *ctx);
+SQ_API void sq_ctx_set_threads(sq_ctx *ctx, int threads);
+SQ_API int sq_ctx_threads(const sq_ctx *ctx);
 /* Every plot written as .png also gets an .svg copy beside it (the CLI's --svg). */
-void sq_ctx_set_svg_copies(sq_ctx *ctx, int on);
-int sq_ctx_svg_copies(const sq_ctx *ctx);
+SQ_API void sq_ctx_set_svg_copies(sq_ctx *ctx, int on);
+SQ_API int sq_ctx_svg_copies(const sq_ctx *ctx);
 
 /* The detail of the last error ("file:line: ..."), possibly several lines; "" when none. */
-const char *sq_ctx_last_error(const sq_ctx *ctx);
-void sq_ctx_clear_error(sq_ctx *ctx);
+SQ_API const char *sq_ctx_last_error(const sq_ctx *ctx);
+SQ_API void sq_ctx_clear_error(sq_ctx *ctx);
 
 /* Record an error detail (replacing the previous one) and return status, so that
  * "return sq_error(ctx, SQ_ERR_INPUT, "...", ...);" reads naturally.  ctx may be NULL. */
-sq_status sq_error(sq_ctx *ctx, sq_status status, const char *fmt, ...)
+SQ_API sq_status sq_error(sq_ctx *ctx, sq_status status, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 /* Append one more line to the error detail (for reporting every problem of a file). */
-void sq_error_append(sq_ctx *ctx, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+SQ_API void sq_error_append(sq_ctx *ctx, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
-void sq_log(sq_ctx *ctx, sq_log_level level, const char *fmt, ...)
+SQ_API void sq_log(sq_ctx *ctx, sq_log_level level, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 /* Report progress; returns the callback's status (SQ_OK when none is set). */
-sq_status sq_progress(sq_ctx *ctx, double fraction, const char *stage);
+SQ_API sq_status sq_progress(sq_ctx *ctx, double fraction, const char *stage);
 
 /* Small helpers shared by all modules. */
 /* The one allocation family of the library: calloc, malloc and realloc of count x size
  * bytes (the product checked for overflow) that record an SQ_ERR_NOMEM detail in ctx on
  * failure and obey sq_ctx_fail_alloc_after; free with free().  sq_realloc leaves `block`
  * valid when it fails.  ctx may be NULL (then no detail and no test countdown). */
-void *sq_calloc(sq_ctx *ctx, size_t count, size_t size);
-void *sq_malloc(sq_ctx *ctx, size_t count, size_t size);
-void *sq_realloc(sq_ctx *ctx, void *block, size_t count, size_t size);
+SQ_API void *sq_calloc(sq_ctx *ctx, size_t count, size_t size);
+SQ_API void *sq_malloc(sq_ctx *ctx, size_t count, size_t size);
+SQ_API void *sq_realloc(sq_ctx *ctx, void *block, size_t count, size_t size);
 /* A copy of s from sq_malloc (NULL for NULL s or when memory runs out). */
-char *sq_strdup(sq_ctx *ctx, const char *s);
+SQ_API char *sq_strdup(sq_ctx *ctx, const char *s);
 
 /* Failing allocator for tests that prove every error path frees what it allocated
  * (CSparse Tcov style): after `count` more successful sq_calloc, sq_malloc or sq_realloc
  * calls on this context, the next one fails.  A negative count (the default) never fails. */
-void sq_ctx_fail_alloc_after(sq_ctx *ctx, long count);
+SQ_API void sq_ctx_fail_alloc_after(sq_ctx *ctx, long count);
 
 
 /* ---- configuration: INI configuration (libinih) with typed, validated getters.
@@ -108,33 +116,33 @@ void sq_ctx_fail_alloc_after(sq_ctx *ctx, long count);
 typedef struct sq_config sq_config;
 
 /* Read an INI file.  Syntax errors are fatal (SQ_ERR_INPUT, "file:line: ..."). */
-sq_status sq_config_load(sq_ctx *ctx, const char *path, sq_config **out);
+SQ_API sq_status sq_config_load(sq_ctx *ctx, const char *path, sq_config **out);
 /* Parse INI text held in memory; `name` is used in messages in place of a file name. */
-sq_status sq_config_parse_string(sq_ctx *ctx, const char *name, const char *text, sq_config **out);
+SQ_API sq_status sq_config_parse_string(sq_ctx *ctx, const char *name, const char *text, sq_config **out);
 /* An empty configuration (all values then come from --set or defaults). */
-sq_config *sq_config_create_empty(sq_ctx *ctx, const char *name);
-void sq_config_free(sq_config *cfg);
+SQ_API sq_config *sq_config_create_empty(sq_ctx *ctx, const char *name);
+SQ_API void sq_config_free(sq_config *cfg);
 
 /* Override "section.key=value" (the CLI's --set).  The section may hold spaces
  * ("load hammer.radius=0.1").  Returns SQ_ERR_USAGE when the text has no '.' or '='. */
-sq_status sq_config_set(sq_ctx *ctx, sq_config *cfg, const char *assignment);
+SQ_API sq_status sq_config_set(sq_ctx *ctx, sq_config *cfg, const char *assignment);
 
 /* Name of the file (or "--set") for messages. */
-const char *sq_config_path(const sq_config *cfg);
+SQ_API const char *sq_config_path(const sq_config *cfg);
 /* Directory of the config file, for resolving relative file names in values ("" = cwd). */
-const char *sq_config_dir(const sq_config *cfg);
+SQ_API const char *sq_config_dir(const sq_config *cfg);
 
 /* Sections "TYPE NAME" (e.g. [load hammer]) of one type, in file order.
  * Calling these marks the sections as known. */
-size_t sq_config_count(sq_config *cfg, const char *type);
+SQ_API size_t sq_config_count(sq_config *cfg, const char *type);
 /* Full section name ("load hammer") of the i-th section of that type, or NULL. */
-const char *sq_config_section(sq_config *cfg, const char *type, size_t i);
+SQ_API const char *sq_config_section(sq_config *cfg, const char *type, size_t i);
 /* The NAME part of a "TYPE NAME" section. */
-const char *sq_config_section_label(const char *section);
+SQ_API const char *sq_config_section_label(const char *section);
 /* Whether a section exists; marks it as known. */
-int sq_config_has_section(sq_config *cfg, const char *section);
+SQ_API int sq_config_has_section(sq_config *cfg, const char *section);
 /* Mark a section as known even if no key of it is read (for optional sections). */
-void sq_config_accept_section(sq_config *cfg, const char *section);
+SQ_API void sq_config_accept_section(sq_config *cfg, const char *section);
 
 /* Range of a real value.  lo/hi of -INFINITY/INFINITY mean unbounded.
  * `unit` appears in messages ("m", "Pa", "" when dimensionless). */
@@ -149,31 +157,31 @@ typedef struct {
 
 /* Getters return 1 when the key is present and valid, 0 when absent (default
  * stored) and -1 on a problem (recorded; *out holds the default). */
-int sq_config_real(sq_config *cfg, const char *section, const char *key, double *out,
+SQ_API int sq_config_real(sq_config *cfg, const char *section, const char *key, double *out,
                    sq_real_spec spec);
-int sq_config_int(sq_config *cfg, const char *section, const char *key, long *out,
+SQ_API int sq_config_int(sq_config *cfg, const char *section, const char *key, long *out,
                   int required, long def, long lo, long hi);
 /* One of `choices` (NULL-terminated); *out is its index. */
-int sq_config_choice(sq_config *cfg, const char *section, const char *key, int *out,
+SQ_API int sq_config_choice(sq_config *cfg, const char *section, const char *key, int *out,
                      int required, int def, const char *const *choices);
-int sq_config_bool(sq_config *cfg, const char *section, const char *key, int *out,
+SQ_API int sq_config_bool(sq_config *cfg, const char *section, const char *key, int *out,
                    int required, int def);
 /* Raw string value (owned by cfg); *out = def when absent. */
-int sq_config_string(sq_config *cfg, const char *section, const char *key, const char **out,
+SQ_API int sq_config_string(sq_config *cfg, const char *section, const char *key, const char **out,
                      int required, const char *def);
 
 /* Line of a key's value (0 for --set or when absent), and of a section header. */
-int sq_config_line(const sq_config *cfg, const char *section, const char *key);
+SQ_API int sq_config_line(const sq_config *cfg, const char *section, const char *key);
 /* Record a problem found by a module's own check ("inner_radius must be < outer_radius");
  * printed as "file:line: message" with the line of section.key. */
-void sq_config_problem(sq_config *cfg, const char *section, const char *key, const char *fmt,
+SQ_API void sq_config_problem(sq_config *cfg, const char *section, const char *key, const char *fmt,
                        ...) __attribute__((format(printf, 4, 5)));
 
 /* Number of problems recorded so far. */
-size_t sq_config_problem_count(const sq_config *cfg);
+SQ_API size_t sq_config_problem_count(const sq_config *cfg);
 /* Report unknown sections and keys, then return SQ_OK when no problem was recorded,
  * else SQ_ERR_INPUT with every problem (one per line) in the context's error detail. */
-sq_status sq_config_finish(sq_ctx *ctx, sq_config *cfg);
+SQ_API sq_status sq_config_finish(sq_ctx *ctx, sq_config *cfg);
 
 /* Common ranges. */
 #define SQ_POSITIVE(unit_) ((sq_real_spec){1, 0, 0, INFINITY, 1, 0, unit_})
@@ -193,17 +201,18 @@ typedef struct {
     char *tmp_path;  /* temporary name */
 } sq_output;
 
-sq_status sq_output_open(sq_ctx *ctx, const char *path, sq_output *out);
-sq_status sq_output_commit(sq_ctx *ctx, sq_output *out);
-void sq_output_abort(sq_output *out);
+SQ_API sq_status sq_output_open(sq_ctx *ctx, const char *path, sq_output *out);
+SQ_API sq_status sq_output_commit(sq_ctx *ctx, sq_output *out);
+SQ_API void sq_output_abort(sq_output *out);
 
 /* Create a directory and its parents (mkdir -p). */
-sq_status sq_make_dirs(sq_ctx *ctx, const char *dir);
+SQ_API sq_status sq_make_dirs(sq_ctx *ctx, const char *dir);
 /* Join dir and name into a new string ("dir/name"); dir NULL or "" gives name. */
-char *sq_path_join(sq_ctx *ctx, const char *dir, const char *name);
-/* dir/name for an output file, dir created first: NULL when the directory cannot be made
- * or memory runs out (the detail is the context's). */
-char *sq_output_path(sq_ctx *ctx, const char *dir, const char *name);
+SQ_API char *sq_path_join(sq_ctx *ctx, const char *dir, const char *name);
+/* dir/name for an output file into *path (free it), dir created first; *path is NULL and
+ * the status says why (SQ_ERR_IO, SQ_ERR_NOMEM) when the directory cannot be made or
+ * memory runs out. */
+SQ_API sq_status sq_output_path(sq_ctx *ctx, const char *dir, const char *name, char **path);
 
 /* A table of real numbers, row-major: data[row * ncols + col]. */
 typedef struct {
@@ -214,9 +223,9 @@ typedef struct {
 
 /* Write a table as CSV (header line, then rows with %.10g), atomically.
  * `comment` (may be NULL) goes first as "# ..." lines. */
-sq_status sq_csv_write(sq_ctx *ctx, const char *path, const sq_table *table, const char *comment);
+SQ_API sq_status sq_csv_write(sq_ctx *ctx, const char *path, const sq_table *table, const char *comment);
 /* The same, of a rows x cols table, into dir/name (dir created first). */
-sq_status sq_csv_write_in(sq_ctx *ctx, const char *dir, const char *name, size_t rows,
+SQ_API sq_status sq_csv_write_in(sq_ctx *ctx, const char *dir, const char *name, size_t rows,
                           size_t cols, const char *const *header, const double *data,
                           const char *comment);
 
@@ -230,10 +239,10 @@ typedef struct {
     double *data;   /* row-major; NAN where a cell is empty */
     int *line;      /* file line of each row, for messages */
 } sq_csv;
-sq_status sq_csv_read(sq_ctx *ctx, const char *path, sq_csv *out);
-void sq_csv_free(sq_csv *csv);
+SQ_API sq_status sq_csv_read(sq_ctx *ctx, const char *path, sq_csv *out);
+SQ_API void sq_csv_free(sq_csv *csv);
 /* Column index by name, or -1. */
-int sq_csv_column(const sq_csv *csv, const char *name);
+SQ_API int sq_csv_column(const sq_csv *csv, const char *name);
 
 
 /* ---- the modal assurance criterion, shared by mode tracking (cea), pole stability and
@@ -241,7 +250,7 @@ int sq_csv_column(const sq_csv *csv, const char *name);
 
 /* MAC(a, b) = |a^H b|^2 / ((a^H a)(b^H b)) in [0, 1] (Allemang and Brown, 1982);
  * 0 when either vector is zero. */
-double sq_mac(const double complex *a, const double complex *b, size_t n);
+SQ_API double sq_mac(const double complex *a, const double complex *b, size_t n);
 
 #ifdef __cplusplus
 }

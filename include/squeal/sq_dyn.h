@@ -97,19 +97,19 @@ typedef struct {
  * [friction] and [simulate]; the [simulate] keys are part of the model so that a sweep can
  * vary them).  Every problem is recorded in cfg (sq_config_problem); the caller calls
  * sq_config_finish.  *out is NULL on error; free it with sq_dyn_model_free. */
-sq_status sq_dyn_model_create(sq_ctx *ctx, sq_config *cfg, sq_dyn_model **out);
+SQ_API sq_status sq_dyn_model_create(sq_ctx *ctx, sq_config *cfg, sq_dyn_model **out);
 /* Re-check the numeric constraints (after a change of fields); SQ_ERR_INPUT with detail.
  * The [simulate] fields are checked when duration is set (not NAN). */
-sq_status sq_dyn_check(sq_ctx *ctx, const sq_dyn_model *model);
+SQ_API sq_status sq_dyn_check(sq_ctx *ctx, const sq_dyn_model *model);
 /* A deep copy of model into *out (NULL on error: SQ_ERR_NOMEM); free it with
  * sq_dyn_model_free. */
-sq_status sq_dyn_model_copy(sq_ctx *ctx, const sq_dyn_model *model, sq_dyn_model **out);
-void sq_dyn_model_free(sq_dyn_model *model);
+SQ_API sq_status sq_dyn_model_copy(sq_ctx *ctx, const sq_dyn_model *model, sq_dyn_model **out);
+SQ_API void sq_dyn_model_free(sq_dyn_model *model);
 /* Index of a dof by name, or -1. */
-int sq_dyn_dof_index(const sq_dyn_model *model, const char *name);
+SQ_API int sq_dyn_dof_index(const sq_dyn_model *model, const char *name);
 /* Address of the numeric field "section.key" ("spring k1.stiffness", "simulate.duration",
  * "friction pad.beta"), for sweeps.  SQ_ERR_INPUT naming the accepted keys when unknown. */
-sq_status sq_dyn_param(sq_ctx *ctx, sq_dyn_model *model, const char *path, double **field);
+SQ_API sq_status sq_dyn_param(sq_ctx *ctx, sq_dyn_model *model, const char *path, double **field);
 
 /* ---- simulation ---- */
 
@@ -119,10 +119,10 @@ typedef enum {
     SQ_DYN_DIVERGENT,
     SQ_DYN_UNSETTLED
 } sq_dyn_class;
-const char *sq_dyn_class_name(sq_dyn_class c);
+SQ_API const char *sq_dyn_class_name(sq_dyn_class c);
 
 typedef enum { SQ_DYN_SLIP, SQ_DYN_STICK, SQ_DYN_SEPARATED } sq_dyn_contact_mode;
-const char *sq_dyn_mode_name(sq_dyn_contact_mode m);
+SQ_API const char *sq_dyn_mode_name(sq_dyn_contact_mode m);
 
 /* One stick-slip-separation transition. */
 typedef struct {
@@ -163,28 +163,28 @@ typedef struct {
     int keep_history;         /* 1: keep x/v/normal/mode arrays (default 1) */
     int spectrum;             /* 1: compute the spectrum and dominant frequency (default 1) */
 } sq_dyn_simulate_options;
-void sq_dyn_simulate_defaults(sq_dyn_simulate_options *opt);
+SQ_API void sq_dyn_simulate_defaults(sq_dyn_simulate_options *opt);
 /* The defaults; the options have no keys of their own in the file (the [simulate] keys
  * belong to the model, sq_dyn_model_create). */
-void sq_dyn_simulate_config(sq_config *cfg, sq_dyn_simulate_options *opt);
+SQ_API void sq_dyn_simulate_config(sq_config *cfg, sq_dyn_simulate_options *opt);
 
 /* Integrate the model over [simulate] duration into a caller-owned result (zeroed
  * first; opt NULL: the defaults).  Free with sq_dyn_simulate_result_free whatever it
  * returned. */
-sq_status sq_dyn_simulate_run(sq_ctx *ctx, const sq_dyn_model *model,
+SQ_API sq_status sq_dyn_simulate_run(sq_ctx *ctx, const sq_dyn_model *model,
                               const sq_dyn_simulate_options *opt, sq_dyn_simulate_result *result);
 /* Frees the result's contents (NULL and a zeroed result are fine) and zeroes it. */
-void sq_dyn_simulate_result_free(sq_dyn_simulate_result *result);
+SQ_API void sq_dyn_simulate_result_free(sq_dyn_simulate_result *result);
 /* Into dir (created when missing): time_history.csv, events.csv, spectrum.csv,
  * time_history.png, phase_<dof>.png for the model's phase dofs and spectrum.png (the result
  * of a run of model with keep_history and analyse). */
-sq_status sq_dyn_simulate_write(sq_ctx *ctx, const char *dir, const sq_dyn_model *model,
+SQ_API sq_status sq_dyn_simulate_write(sq_ctx *ctx, const char *dir, const sq_dyn_model *model,
                                 const sq_dyn_simulate_result *result);
 
 /* Fixed-step RK4 from state (x, v) over nsteps steps of h (the thesis's scheme with the
  * standard stages; stick-slip switching at step boundaries).  For benchmarks and tests:
  * x, v (ndof each) are updated in place; no history is kept. */
-sq_status sq_dyn_rk4_run(sq_ctx *ctx, const sq_dyn_model *model, double *x, double *v,
+SQ_API sq_status sq_dyn_rk4_run(sq_ctx *ctx, const sq_dyn_model *model, double *x, double *v,
                          double h, size_t nsteps);
 
 /* ---- linear stability of steady sliding ---- */
@@ -210,24 +210,24 @@ typedef struct {
 typedef struct {
     int max_iterations;       /* Newton iterations for the equilibrium (default 100) */
 } sq_dyn_stability_options;
-void sq_dyn_stability_defaults(sq_dyn_stability_options *opt);
+SQ_API void sq_dyn_stability_defaults(sq_dyn_stability_options *opt);
 /* The defaults; no config keys of their own (the model is the input). */
-void sq_dyn_stability_config(sq_config *cfg, sq_dyn_stability_options *opt);
+SQ_API void sq_dyn_stability_config(sq_config *cfg, sq_dyn_stability_options *opt);
 
 /* Solve the steady-sliding equilibrium and the eigenvalues of the sliding equations'
  * Jacobian there, into a caller-owned result (zeroed first; opt NULL: the defaults).
  * SQ_ERR_INPUT when no equilibrium exists (an unsupported dof group under a net force, a
  * contact without sliding speed); SQ_ERR_NOCONV when Newton fails. */
-sq_status sq_dyn_stability_run(sq_ctx *ctx, const sq_dyn_model *model,
+SQ_API sq_status sq_dyn_stability_run(sq_ctx *ctx, const sq_dyn_model *model,
                                const sq_dyn_stability_options *opt,
                                sq_dyn_stability_result *result);
 /* Frees the result's contents (NULL and a zeroed result are fine) and zeroes it. */
-void sq_dyn_stability_result_free(sq_dyn_stability_result *result);
+SQ_API void sq_dyn_stability_result_free(sq_dyn_stability_result *result);
 
 /* Names of dofs in groups without ground support that carry a net force (for warnings):
  * writes a space-separated list into buf (empty when none) and their count into *count.
  * SQ_ERR_NOMEM when its workspace cannot be allocated. */
-sq_status sq_dyn_unsupported(sq_ctx *ctx, const sq_dyn_model *model, char *buf, size_t size,
+SQ_API sq_status sq_dyn_unsupported(sq_ctx *ctx, const sq_dyn_model *model, char *buf, size_t size,
                              size_t *count);
 
 /* ---- parameter maps ---- */
@@ -240,8 +240,8 @@ typedef struct {
 
 /* Parse "section.key=START:STOP:COUNT"; SQ_ERR_USAGE with detail (quoting text) when
  * malformed. */
-sq_status sq_dyn_axis_parse(sq_ctx *ctx, const char *text, sq_dyn_axis *axis);
-void sq_dyn_axis_clear(sq_dyn_axis *axis);
+SQ_API sq_status sq_dyn_axis_parse(sq_ctx *ctx, const char *text, sq_dyn_axis *axis);
+SQ_API void sq_dyn_axis_clear(sq_dyn_axis *axis);
 
 typedef struct {
     size_t naxis;             /* 1 or 2 */
@@ -253,9 +253,9 @@ typedef struct {
     size_t first, count;
 } sq_dyn_sweep_options;
 /* No axes (the caller adds one or two), no simulation, every point. */
-void sq_dyn_sweep_defaults(sq_dyn_sweep_options *opt);
+SQ_API void sq_dyn_sweep_defaults(sq_dyn_sweep_options *opt);
 /* The defaults; the axes are arguments, not config keys. */
-void sq_dyn_sweep_config(sq_config *cfg, sq_dyn_sweep_options *opt);
+SQ_API void sq_dyn_sweep_config(sq_config *cfg, sq_dyn_sweep_options *opt);
 
 typedef struct {
     size_t naxis, n0, n1, npoint; /* n1 = 1 for one axis; point p = i0 * n1 + i1 */
@@ -273,13 +273,13 @@ typedef struct {
 /* Evaluate every point in parallel (OpenMP, threads of ctx), each on its own copy of
  * the model: results do not depend on the thread count.  Progress through ctx.  Fills a
  * caller-owned result (zeroed first). */
-sq_status sq_dyn_sweep_run(sq_ctx *ctx, const sq_dyn_model *model, const sq_dyn_sweep_options *opt,
+SQ_API sq_status sq_dyn_sweep_run(sq_ctx *ctx, const sq_dyn_model *model, const sq_dyn_sweep_options *opt,
                            sq_dyn_sweep_result *result);
 /* Frees the result's contents (NULL and a zeroed result are fine) and zeroes it. */
-void sq_dyn_sweep_result_free(sq_dyn_sweep_result *result);
+SQ_API void sq_dyn_sweep_result_free(sq_dyn_sweep_result *result);
 /* Into dir (created when missing): sweep.csv and sweep.png (a map for two axes), the axes
  * named as in opt. */
-sq_status sq_dyn_sweep_write(sq_ctx *ctx, const char *dir, const sq_dyn_sweep_options *opt,
+SQ_API sq_status sq_dyn_sweep_write(sq_ctx *ctx, const char *dir, const sq_dyn_sweep_options *opt,
                              const sq_dyn_sweep_result *result);
 
 #ifdef __cplusplus

@@ -84,15 +84,15 @@ typedef struct {
 
 /* Read an ASCII/binary UFF file: datasets 58, 58b, 15, 2411, 164, 55; others are skipped.
  * Malformed input: SQ_ERR_INPUT with "file:line: dataset N: ..." in the context. */
-sq_status sq_uff_read(sq_ctx *ctx, const char *path, sq_uff_file *out);
+SQ_API sq_status sq_uff_read(sq_ctx *ctx, const char *path, sq_uff_file *out);
 /* Write 164 (when has_units), 15 nodes, 55 shapes and 58 functions, atomically.
  * binary: 1 writes 58b (little-endian IEEE) for the functions, 0 ASCII 58. */
-sq_status sq_uff_write(sq_ctx *ctx, const char *path, const sq_uff_file *file, int binary);
-void sq_uff_file_free(sq_uff_file *file);
+SQ_API sq_status sq_uff_write(sq_ctx *ctx, const char *path, const sq_uff_file *file, int binary);
+SQ_API void sq_uff_file_free(sq_uff_file *file);
 /* Allocate n values of a function (x and y); frees old ones. */
-sq_status sq_uff_function_alloc(sq_ctx *ctx, sq_uff_function *fn, size_t n);
+SQ_API sq_status sq_uff_function_alloc(sq_ctx *ctx, sq_uff_function *fn, size_t n);
 /* A function's fields set to sensible defaults (FRF, complex double, "NONE" names). */
-void sq_uff_function_init(sq_uff_function *fn);
+SQ_API void sq_uff_function_init(sq_uff_function *fn);
 
 /* ---------------------------------------------------------------- FRF sets */
 
@@ -113,10 +113,10 @@ typedef struct {
 
 /* Build an FRF set from the FRF (type 4) functions of a UFF file, between fmin and fmax
  * (Hz; fmax <= 0 means all).  All must share one abscissa; else SQ_ERR_INPUT. */
-sq_status sq_ema_frf_from_uff(sq_ctx *ctx, const sq_uff_file *file, double fmin, double fmax,
+SQ_API sq_status sq_ema_frf_from_uff(sq_ctx *ctx, const sq_uff_file *file, double fmin, double fmax,
                               sq_ema_frf *out);
-sq_status sq_ema_frf_alloc(sq_ctx *ctx, sq_ema_frf *frf, size_t nf, size_t nch);
-void sq_ema_frf_free(sq_ema_frf *frf);
+SQ_API sq_status sq_ema_frf_alloc(sq_ctx *ctx, sq_ema_frf *frf, size_t nf, size_t nch);
+SQ_API void sq_ema_frf_free(sq_ema_frf *frf);
 
 /* ---------------------------------------------------------------- hammer tests */
 
@@ -132,8 +132,8 @@ typedef struct {
 
 /* Read a CSV with columns time_s, force_n and one or more responses; time must be
  * uniformly sampled and increasing.  Bad input: SQ_ERR_INPUT naming file, line, column. */
-sq_status sq_ema_hammer_read(sq_ctx *ctx, const char *path, sq_ema_hammer *out);
-void sq_ema_hammer_free(sq_ema_hammer *rec);
+SQ_API sq_status sq_ema_hammer_read(sq_ctx *ctx, const char *path, sq_ema_hammer *out);
+SQ_API void sq_ema_hammer_free(sq_ema_hammer *rec);
 
 typedef enum { SQ_EMA_H1 = 0, SQ_EMA_H2 = 1 } sq_ema_estimator;
 
@@ -152,12 +152,12 @@ typedef struct {
     double fmax;         /* highest frequency kept, Hz; 0 = Nyquist */
 } sq_ema_frf_options;
 
-void sq_ema_frf_defaults(sq_ema_frf_options *opt);
+SQ_API void sq_ema_frf_defaults(sq_ema_frf_options *opt);
 /* The [frf] keys (trigger, pretrigger_s, block_s, force_window_s, exp_tau_s, double_hit_s,
  * double_hit_level, overload, overload_samples, force_range_n, fmax_hz, estimator = h1|h2),
  * starting from sq_ema_frf_defaults; problems are recorded in cfg.  The section's `input`
  * key (the recording) is the caller's to read. */
-void sq_ema_frf_config(sq_config *cfg, sq_ema_frf_options *opt);
+SQ_API void sq_ema_frf_config(sq_config *cfg, sq_ema_frf_options *opt);
 
 /* One impact's bookkeeping. */
 typedef struct {
@@ -182,14 +182,14 @@ typedef struct {
 /* Detect impacts, window, average the spectra (FFTW) and form H1, H2 and coherence, into
  * a caller-owned result (zeroed first).  No usable impact (all
  * double hits or overloads, or none found): SQ_ERR_INPUT. */
-sq_status sq_ema_frf_run(sq_ctx *ctx, const sq_ema_hammer *rec, const sq_ema_frf_options *opt,
+SQ_API sq_status sq_ema_frf_run(sq_ctx *ctx, const sq_ema_hammer *rec, const sq_ema_frf_options *opt,
                          sq_ema_frf_result *result);
 /* Frees the result's contents (NULL and a zeroed result are fine). */
-void sq_ema_frf_result_free(sq_ema_frf_result *result);
+SQ_API void sq_ema_frf_result_free(sq_ema_frf_result *result);
 /* Into dir (created when missing): frf.uff (dataset 58: FRF and coherence per response),
  * frf.csv, impacts.csv and frf_magnitude.png, frf_phase.png, frf_coherence.png; the
  * responses named as in rec. */
-sq_status sq_ema_frf_write(sq_ctx *ctx, const char *dir, const sq_ema_hammer *rec,
+SQ_API sq_status sq_ema_frf_write(sq_ctx *ctx, const char *dir, const sq_ema_hammer *rec,
                            const sq_ema_frf_result *result);
 
 /* ---------------------------------------------------------------- poles (LSCF) */
@@ -204,7 +204,7 @@ typedef struct {
                             orders of the diagram (0.3), and at least 3 */
 } sq_ema_lscf_options;
 
-void sq_ema_lscf_defaults(sq_ema_lscf_options *opt);
+SQ_API void sq_ema_lscf_defaults(sq_ema_lscf_options *opt);
 
 /* Stability flags of a pole in the diagram. */
 enum { SQ_EMA_STAB_FREQ = 1, SQ_EMA_STAB_DAMP = 2, SQ_EMA_STAB_VEC = 4,
@@ -230,15 +230,15 @@ typedef struct {
 
 /* Poles of every order of the diagram.  An order above what the data support (more
  * unknowns than real equations) is SQ_ERR_INPUT. */
-sq_status sq_ema_lscf(sq_ctx *ctx, const sq_ema_frf *frf, const sq_ema_lscf_options *opt,
+SQ_API sq_status sq_ema_lscf(sq_ctx *ctx, const sq_ema_frf *frf, const sq_ema_lscf_options *opt,
                       sq_ema_stab *out);
 /* Automatic selection: clusters of fully stable poles (frequency, damping and vector)
  * that appear at >= min_fraction of the orders; each mode is the cluster's median pole. */
-sq_status sq_ema_select_auto(sq_ctx *ctx, const sq_ema_lscf_options *opt, sq_ema_stab *stab);
+SQ_API sq_status sq_ema_select_auto(sq_ctx *ctx, const sq_ema_lscf_options *opt, sq_ema_stab *stab);
 /* Manual selection: for each frequency the nearest pole, fully stable ones first, at the
  * highest order where one exists. */
-sq_status sq_ema_select_manual(sq_ctx *ctx, sq_ema_stab *stab, const double *freq_hz, size_t n);
-void sq_ema_stab_free(sq_ema_stab *stab);
+SQ_API sq_status sq_ema_select_manual(sq_ctx *ctx, sq_ema_stab *stab, const double *freq_hz, size_t n);
+SQ_API void sq_ema_stab_free(sq_ema_stab *stab);
 
 /* ---------------------------------------------------------------- shapes (LSFD) */
 
@@ -260,19 +260,19 @@ typedef struct {
 } sq_ema_modal;
 
 /* Residues and residuals of every channel for the given poles by linear least squares. */
-sq_status sq_ema_lsfd(sq_ctx *ctx, const sq_ema_frf *frf, const sq_ema_pole *poles, size_t n,
+SQ_API sq_status sq_ema_lsfd(sq_ctx *ctx, const sq_ema_frf *frf, const sq_ema_pole *poles, size_t n,
                       sq_ema_modal *out);
 /* Synthesised FRF of channel ch at f Hz. */
-double complex sq_ema_synth(const sq_ema_frf *frf, const sq_ema_modal *modal, size_t ch,
+SQ_API double complex sq_ema_synth(const sq_ema_frf *frf, const sq_ema_modal *modal, size_t ch,
                             double f);
-void sq_ema_modal_free(sq_ema_modal *modal);
+SQ_API void sq_ema_modal_free(sq_ema_modal *modal);
 /* Mode shapes as UFF dataset 55 records (three translations per node: a channel's DOF
  * direction +-1..3 fills that component, direction 0 fills Z). */
-sq_status sq_ema_modal_to_uff(sq_ctx *ctx, const sq_ema_frf *frf, const sq_ema_modal *modal,
+SQ_API sq_status sq_ema_modal_to_uff(sq_ctx *ctx, const sq_ema_frf *frf, const sq_ema_modal *modal,
                               sq_uff_file *out);
 
 /* MPC (eigenvalue form of Pappa's definition) and mean phase deviation of a vector. */
-void sq_ema_mpc(const double complex *v, size_t n, double *mpc, double *mpd_deg);
+SQ_API void sq_ema_mpc(const double complex *v, size_t n, double *mpc, double *mpd_deg);
 
 /* ---------------------------------------------------------------- single-mode methods */
 
@@ -283,11 +283,11 @@ typedef struct {
 
 /* Peaks of the summed |FRF| (local maxima above `threshold` times the largest), damping
  * by the half-power bandwidth.  *out is malloc'ed. */
-sq_status sq_ema_peak_pick(sq_ctx *ctx, const sq_ema_frf *frf, double threshold,
+SQ_API sq_status sq_ema_peak_pick(sq_ctx *ctx, const sq_ema_frf *frf, double threshold,
                            sq_ema_sdof **out, size_t *n);
 /* Circle fit (Kennedy-Pancu) of the mobility of channel ch near f_hz; ch >= nch picks the
  * channel with the largest response at f_hz. */
-sq_status sq_ema_circle_fit(sq_ctx *ctx, const sq_ema_frf *frf, size_t ch, double f_hz,
+SQ_API sq_status sq_ema_circle_fit(sq_ctx *ctx, const sq_ema_frf *frf, size_t ch, double f_hz,
                             sq_ema_sdof *out);
 
 /* ---------------------------------------------------------------- the modal fit */
@@ -296,7 +296,7 @@ sq_status sq_ema_circle_fit(sq_ctx *ctx, const sq_ema_frf *frf, size_t ch, doubl
  * manual selection, LSFD residues; or peak picking (with circle fits) for a quick look. */
 typedef enum { SQ_EMA_FIT_LSCF = 0, SQ_EMA_FIT_PEAK = 1, SQ_EMA_FIT_CIRCLE = 2 } sq_ema_fit_method;
 /* "lscf", "peak", "circle". */
-const char *sq_ema_fit_method_name(sq_ema_fit_method method);
+SQ_API const char *sq_ema_fit_method_name(sq_ema_fit_method method);
 
 typedef struct {
     sq_ema_fit_method method; /* (lscf) */
@@ -310,9 +310,9 @@ typedef struct {
     size_t nselect;
 } sq_ema_fit_options;
 
-void sq_ema_fit_defaults(sq_ema_fit_options *opt);
+SQ_API void sq_ema_fit_defaults(sq_ema_fit_options *opt);
 /* The defaults; the fit has no config keys of its own yet (its input is a UFF file). */
-void sq_ema_fit_config(sq_config *cfg, sq_ema_fit_options *opt);
+SQ_API void sq_ema_fit_config(sq_config *cfg, sq_ema_fit_options *opt);
 
 typedef struct {
     sq_ema_fit_method method;
@@ -326,13 +326,13 @@ typedef struct {
 
 /* Fit the FRF (type 4) functions of uff into a caller-owned result (zeroed first; opt
  * NULL: the defaults).  Free with sq_ema_fit_result_free whatever it returned. */
-sq_status sq_ema_fit_run(sq_ctx *ctx, const sq_uff_file *uff, const sq_ema_fit_options *opt,
+SQ_API sq_status sq_ema_fit_run(sq_ctx *ctx, const sq_uff_file *uff, const sq_ema_fit_options *opt,
                          sq_ema_fit_result *result);
 /* Frees the result's contents (NULL and a zeroed result are fine) and zeroes it. */
-void sq_ema_fit_result_free(sq_ema_fit_result *result);
+SQ_API void sq_ema_fit_result_free(sq_ema_fit_result *result);
 /* Into dir (created when missing): modes.csv; for lscf also shapes.csv, poles.csv,
  * stabilisation.png, synthesis.png and shapes.uff (dataset 55). */
-sq_status sq_ema_fit_write(sq_ctx *ctx, const char *dir, const sq_ema_fit_result *result);
+SQ_API sq_status sq_ema_fit_write(sq_ctx *ctx, const char *dir, const sq_ema_fit_result *result);
 
 /* ---------------------------------------------------------------- correlation */
 
@@ -356,8 +356,8 @@ typedef struct {
 /* Read {"method":..., "modes":[{"frequency_hz", "nodal_diameters", "nodal_circles",
  * "multiplicity", "family", "shape": {"nodes", "directions", "real", "imag"}}]} or a CSV with a
  * frequency_hz column (and optional nodal_diameters, nodal_circles). */
-sq_status sq_ema_modes_read(sq_ctx *ctx, const char *path, sq_ema_mode_set *out);
-void sq_ema_mode_set_free(sq_ema_mode_set *set);
+SQ_API sq_status sq_ema_modes_read(sq_ctx *ctx, const char *path, sq_ema_mode_set *out);
+SQ_API void sq_ema_mode_set_free(sq_ema_mode_set *set);
 
 typedef enum { SQ_EMA_PAIR_MAC = 0, SQ_EMA_PAIR_FREQ = 1 } sq_ema_pairing;
 
@@ -375,9 +375,9 @@ typedef struct {
                                  unless the test modes are labelled in-plane too; 1: kept (0) */
 } sq_ema_correlate_options;
 
-void sq_ema_correlate_defaults(sq_ema_correlate_options *opt);
+SQ_API void sq_ema_correlate_defaults(sq_ema_correlate_options *opt);
 /* The defaults; correlation has no config keys of its own yet. */
-void sq_ema_correlate_config(sq_config *cfg, sq_ema_correlate_options *opt);
+SQ_API void sq_ema_correlate_config(sq_config *cfg, sq_ema_correlate_options *opt);
 
 typedef struct {
     size_t test, analysis; /* indices */
@@ -398,15 +398,15 @@ typedef struct {
  * shapes with at least 3 common DOFs, else by the nearest frequency among modes of the
  * same nodal labels (when both have labels), into a caller-owned result (zeroed first).
  * opt NULL: the defaults. */
-sq_status sq_ema_correlate_run(sq_ctx *ctx, const sq_ema_mode_set *analysis,
+SQ_API sq_status sq_ema_correlate_run(sq_ctx *ctx, const sq_ema_mode_set *analysis,
                                const sq_ema_mode_set *test, const sq_ema_correlate_options *opt,
                                sq_ema_correlate_result *result);
 /* Frees the result's contents (NULL and a zeroed result are fine) and zeroes it. */
-void sq_ema_correlate_result_free(sq_ema_correlate_result *result);
+SQ_API void sq_ema_correlate_result_free(sq_ema_correlate_result *result);
 /* The correlations of n analyses (result[a] of analysis[a]) with one test, into dir
  * (created when missing): correlation.csv (a column group per analysis, named by its
  * method) and, for those paired by MAC, mac_METHOD.csv and mac_METHOD.png. */
-sq_status sq_ema_correlate_write(sq_ctx *ctx, const char *dir, const sq_ema_mode_set *test,
+SQ_API sq_status sq_ema_correlate_write(sq_ctx *ctx, const char *dir, const sq_ema_mode_set *test,
                                  const sq_ema_mode_set *analysis,
                                  const sq_ema_correlate_result *result, size_t n);
 
@@ -414,16 +414,16 @@ sq_status sq_ema_correlate_write(sq_ctx *ctx, const char *dir, const sq_ema_mode
 
 /* Magnitude, phase and coherence (when not NULL) of the FRFs: PREFIX_magnitude.png,
  * PREFIX_phase.png, PREFIX_coherence.png. */
-sq_status sq_ema_plot_frf(sq_ctx *ctx, const char *prefix, const sq_ema_frf *frf,
+SQ_API sq_status sq_ema_plot_frf(sq_ctx *ctx, const char *prefix, const sq_ema_frf *frf,
                           const double *coherence);
 /* Stabilisation diagram over the summed |FRF| (drawn on a log scale mapped to the order axis). */
-sq_status sq_ema_plot_stab(sq_ctx *ctx, const char *path, const sq_ema_frf *frf,
+SQ_API sq_status sq_ema_plot_stab(sq_ctx *ctx, const char *path, const sq_ema_frf *frf,
                            const sq_ema_stab *stab);
 /* Measured against synthesised FRF magnitudes. */
-sq_status sq_ema_plot_synth(sq_ctx *ctx, const char *path, const sq_ema_frf *frf,
+SQ_API sq_status sq_ema_plot_synth(sq_ctx *ctx, const char *path, const sq_ema_frf *frf,
                             const sq_ema_modal *modal);
 /* MAC matrix heat map. */
-sq_status sq_ema_plot_mac(sq_ctx *ctx, const char *path, const sq_ema_correlate_result *c);
+SQ_API sq_status sq_ema_plot_mac(sq_ctx *ctx, const char *path, const sq_ema_correlate_result *c);
 
 #ifdef __cplusplus
 }

@@ -21,10 +21,10 @@ typedef struct {
 } sq_fd_grid;
 
 /* The default grid: 21 radial x 64 circumferential nodes (the one place it is written). */
-void sq_fd_grid_defaults(sq_fd_grid *grid);
+SQ_API void sq_fd_grid_defaults(sq_fd_grid *grid);
 /* Read [grid] radial_nodes (5..2000) and circumferential_nodes (3..8192), starting from
  * sq_fd_grid_defaults.  Problems are recorded in cfg. */
-void sq_fd_grid_load(sq_config *cfg, sq_fd_grid *grid);
+SQ_API void sq_fd_grid_load(sq_config *cfg, sq_fd_grid *grid);
 
 /* Compressed sparse rows (0-based; int indices as UMFPACK's di interface takes them). */
 typedef struct {
@@ -56,24 +56,24 @@ typedef struct {
 
 /* Build the discrete operator (free with sq_fd_free).  A solid disc (inner_radius = 0) is refused with
  * SQ_ERR_INPUT: the polar stencil is singular at r = 0 (see docs/fd.md). */
-sq_status sq_fd_create(sq_ctx *ctx, const sq_disc *disc, const sq_fd_grid *grid,
+SQ_API sq_status sq_fd_create(sq_ctx *ctx, const sq_disc *disc, const sq_fd_grid *grid,
                        sq_fd_model **out);
-void sq_fd_free(sq_fd_model *model);
+SQ_API void sq_fd_free(sq_fd_model *model);
 
 /* y = A x over the unknowns (matrix-free, OpenMP), 1/m^4 times the unit of x. */
-void sq_fd_apply(const sq_fd_model *model, const double *x, double *y);
+SQ_API void sq_fd_apply(const sq_fd_model *model, const double *x, double *y);
 /* The same operator as a sparse matrix (assembled once per call; free with sq_fd_csr_free). */
-sq_status sq_fd_assemble(sq_ctx *ctx, const sq_fd_model *model, sq_fd_csr *out);
-void sq_fd_csr_free(sq_fd_csr *csr);
+SQ_API sq_status sq_fd_assemble(sq_ctx *ctx, const sq_fd_model *model, sq_fd_csr *out);
+SQ_API void sq_fd_csr_free(sq_fd_csr *csr);
 
 /* Nearest grid node to (radius m, angle rad); returns its radial and circumferential index.
  * *unknown gets its unknown index, or -1 when the node lies on a held edge (w = 0). */
-void sq_fd_nearest(const sq_fd_model *model, double radius, double angle, size_t *i, size_t *j,
+SQ_API void sq_fd_nearest(const sq_fd_model *model, double radius, double angle, size_t *i, size_t *j,
                    long *unknown);
 /* Node number in the thesis's convention: 1 + j * nr + i (ray by ray, inner to outer). */
-size_t sq_fd_node_number(const sq_fd_model *model, size_t i, size_t j);
+SQ_API size_t sq_fd_node_number(const sq_fd_model *model, size_t i, size_t j);
 /* Unknowns to the full nr x nt field (value[i * nt + j], zero on held edges). */
-void sq_fd_expand(const sq_fd_model *model, const double *u, double *field);
+SQ_API void sq_fd_expand(const sq_fd_model *model, const double *u, double *field);
 
 /* ---- natural modes of the discrete operator: the plate's modes analysis on the grid ---- */
 
@@ -83,24 +83,24 @@ typedef sq_plate_options sq_fd_modes_options;
 typedef sq_plate_result sq_fd_modes_result;
 
 /* sq_plate_defaults. */
-void sq_fd_modes_defaults(sq_fd_modes_options *opt);
+SQ_API void sq_fd_modes_defaults(sq_fd_modes_options *opt);
 /* The optional [modes] section, as sq_plate_config reads it. */
-void sq_fd_modes_config(sq_config *cfg, sq_fd_modes_options *opt);
+SQ_API void sq_fd_modes_config(sq_config *cfg, sq_fd_modes_options *opt);
 /* Modes labelled (n, s) like the exact solution: n is the Fourier harmonic, s the sign
  * changes of the radial eigenvector. */
-sq_status sq_fd_modes_run(sq_ctx *ctx, const sq_fd_model *model, const sq_fd_modes_options *opt,
+SQ_API sq_status sq_fd_modes_run(sq_ctx *ctx, const sq_fd_model *model, const sq_fd_modes_options *opt,
                           sq_fd_modes_result *result);
 /* Frees what a result holds (not the struct); NULL and a zeroed result are accepted. */
-void sq_fd_modes_result_free(sq_fd_modes_result *result);
+SQ_API void sq_fd_modes_result_free(sq_fd_modes_result *result);
 /* Into dir (created when missing): modes.csv, as sq_plate_write writes it. */
-sq_status sq_fd_modes_write(sq_ctx *ctx, const char *dir, const sq_fd_modes_result *result);
+SQ_API sq_status sq_fd_modes_write(sq_ctx *ctx, const char *dir, const sq_fd_modes_result *result);
 
 /* Highest natural angular frequency of the discrete operator, rad/s: the explicit central
  * difference is stable for time steps dt <= 2 / omega_max. */
-sq_status sq_fd_omega_max(sq_ctx *ctx, const sq_fd_model *model, double *omega_max);
+SQ_API sq_status sq_fd_omega_max(sq_ctx *ctx, const sq_fd_model *model, double *omega_max);
 
 /* Static deflection D A w = p for a pressure p at the unknowns (N/m^2); w in m. */
-sq_status sq_fd_static(sq_ctx *ctx, const sq_fd_model *model, const double *pressure,
+SQ_API sq_status sq_fd_static(sq_ctx *ctx, const sq_fd_model *model, const double *pressure,
                        double *w);
 
 /* Time histories of a load. */
@@ -112,7 +112,7 @@ typedef enum {
     SQ_FD_TABLE      /* magnitude times the table's force, linear between rows, 0 outside */
 } sq_fd_history;
 
-extern const char *const sq_fd_history_names[]; /* "constant", ..., NULL */
+SQ_API extern const char *const sq_fd_history_names[]; /* "constant", ..., NULL */
 
 /* A point force at a node. */
 typedef struct {
@@ -131,7 +131,7 @@ typedef struct {
 } sq_fd_load;
 
 /* Force of a load at time t, N. */
-double sq_fd_load_force(const sq_fd_load *load, double t);
+SQ_API double sq_fd_load_force(const sq_fd_load *load, double t);
 
 /* A probe: deflection history at a node. */
 typedef struct {
@@ -144,7 +144,7 @@ typedef struct {
 /* ---- forced transient response to the point loads: the respond analysis ---- */
 
 typedef enum { SQ_FD_CENTRAL_DIFFERENCE, SQ_FD_NEWMARK } sq_fd_method;
-extern const char *const sq_fd_method_names[]; /* "central_difference", "newmark", NULL */
+SQ_API extern const char *const sq_fd_method_names[]; /* "central_difference", "newmark", NULL */
 
 /* The [transient] options, with their defaults. */
 typedef struct {
@@ -160,10 +160,10 @@ typedef struct {
 } sq_fd_respond_options;
 
 /* The defaults quoted above: the one place they are written. */
-void sq_fd_respond_defaults(sq_fd_respond_options *opt);
+SQ_API void sq_fd_respond_defaults(sq_fd_respond_options *opt);
 /* Read [transient] (keys, units and ranges: docs/fd.md), starting from sq_fd_respond_defaults.
  * Problems are recorded in cfg. */
-void sq_fd_respond_config(sq_config *cfg, sq_fd_respond_options *opt);
+SQ_API void sq_fd_respond_config(sq_config *cfg, sq_fd_respond_options *opt);
 
 /* A forced-response problem: the options, the loads and the probes. */
 typedef struct {
@@ -178,18 +178,18 @@ typedef struct {
  * positions to model's nodes; table files are read now (relative to the config's
  * directory).  Problems are recorded in cfg; returns SQ_ERR_NOMEM or SQ_ERR_IO only for
  * failures outside the file.  Free with sq_fd_problem_free (also after a failure). */
-sq_status sq_fd_problem_load(sq_ctx *ctx, sq_config *cfg, const sq_fd_model *model,
+SQ_API sq_status sq_fd_problem_load(sq_ctx *ctx, sq_config *cfg, const sq_fd_model *model,
                              sq_fd_problem *out);
-void sq_fd_problem_free(sq_fd_problem *problem);
+SQ_API void sq_fd_problem_free(sq_fd_problem *problem);
 /* Whether every load is SQ_FD_CONSTANT (the static problem then applies). */
-int sq_fd_problem_is_static(const sq_fd_problem *problem);
+SQ_API int sq_fd_problem_is_static(const sq_fd_problem *problem);
 /* Nodal pressure of the loads at time t: force / tributary area (N/m^2), over unknowns. */
-void sq_fd_problem_pressure(const sq_fd_model *model, const sq_fd_problem *problem, double t,
+SQ_API void sq_fd_problem_pressure(const sq_fd_model *model, const sq_fd_problem *problem, double t,
                             double *pressure);
 
 /* The time step the transient will use: the asked one, or the default.  Returns
  * SQ_ERR_INPUT naming the stability limit when an explicit step exceeds dt_max. */
-sq_status sq_fd_choose_step(sq_ctx *ctx, const sq_fd_respond_options *opt, double dt_max,
+SQ_API sq_status sq_fd_choose_step(sq_ctx *ctx, const sq_fd_respond_options *opt, double dt_max,
                             double *dt, size_t *steps);
 
 /* Most spectrum peaks kept per probe (those above 5 % of the probe's largest amplitude). */
@@ -222,28 +222,28 @@ typedef struct {
 /* Integrate from rest (w = w_t = 0 at t = 0), then the probes' spectra and peaks and, when
  * every load is constant, the static solution.  omega_max from sq_fd_omega_max, or 0 to
  * compute it here. */
-sq_status sq_fd_respond_run(sq_ctx *ctx, const sq_fd_model *model, const sq_fd_problem *problem,
+SQ_API sq_status sq_fd_respond_run(sq_ctx *ctx, const sq_fd_model *model, const sq_fd_problem *problem,
                             double omega_max, sq_fd_respond_result *result);
 /* Frees what a result holds (not the struct, nor the borrowed model and problem); NULL and a
  * zeroed result are accepted. */
-void sq_fd_respond_result_free(sq_fd_respond_result *result);
+SQ_API void sq_fd_respond_result_free(sq_fd_respond_result *result);
 /* Into dir (created when missing): response.csv, spectrum.csv (with the peaks), response.png,
  * spectrum.png, snapshots.png, field_NNNN.vtu and response.pvd (ParaView) and, when the
  * static solution was found, static.csv and static.png. */
-sq_status sq_fd_respond_write(sq_ctx *ctx, const char *dir, const sq_fd_respond_result *result);
+SQ_API sq_status sq_fd_respond_write(sq_ctx *ctx, const char *dir, const sq_fd_respond_result *result);
 
 /* One-sided amplitude spectrum of a uniformly sampled signal (mean removed, Hann window,
  * amplitude-corrected), by FFTW: nfreq = n / 2 + 1 values at k / (n dt) Hz. */
-sq_status sq_fd_spectrum(sq_ctx *ctx, const double *x, size_t n, double dt, double *freq,
+SQ_API sq_status sq_fd_spectrum(sq_ctx *ctx, const double *x, size_t n, double dt, double *freq,
                          double *amplitude);
 /* Local maxima of a spectrum above `rel` times its largest value, refined by a parabola
  * through the log amplitudes; at most `max` peaks, by descending amplitude. */
-size_t sq_fd_peaks(const double *freq, const double *amplitude, size_t nfreq, double rel,
+SQ_API size_t sq_fd_peaks(const double *freq, const double *amplitude, size_t nfreq, double rel,
                    size_t max, double *peak_f, double *peak_a);
 
 /* VTK XML unstructured grid (.vtu) of a full nr x nt field on the mid-surface, with the
  * field as point data "deflection_m" and the surface displaced by it times `scale`. */
-sq_status sq_fd_write_vtu(sq_ctx *ctx, const sq_fd_model *model, const char *path,
+SQ_API sq_status sq_fd_write_vtu(sq_ctx *ctx, const sq_fd_model *model, const char *path,
                           const double *field, double scale);
 
 #ifdef __cplusplus

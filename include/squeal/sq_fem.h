@@ -19,15 +19,15 @@ extern "C" {
 /* Element matrices of one hexahedron (8 or 20 nodes, xyz 3 * nn): stiffness and consistent
  * mass, each (3 nn) x (3 nn) column-major with DOF 3 a + i = node a, direction i, by full
  * Gauss integration (2x2x2 or 3x3x3).  SQ_ERR_INPUT on a non-positive Jacobian. */
-sq_status sq_fem_element(sq_ctx *ctx, int nn, const double *xyz, const sq_material *mat,
+SQ_API sq_status sq_fem_element(sq_ctx *ctx, int nn, const double *xyz, const sq_material *mat,
                          double *Ke, double *Me);
 
 /* Shape functions N[a] and their derivatives Nu[a], Nv[a] of a 4- or 8-node quadrilateral
  * face (nf) at natural coordinates (u, v), node order of sq_mesh_quad_nodes. */
-void sq_fem_quad_shape(int nf, double u, double v, double *N, double *Nu, double *Nv);
+SQ_API void sq_fem_quad_shape(int nf, double u, double v, double *N, double *Nu, double *Nv);
 /* The face matrix S_ab = int N_a N_b dA (nf x nf, column-major) of a face with node
  * coordinates X (3 per node, m), by 3x3 Gauss; returns the face's area, m^2. */
-double sq_fem_face_matrix(int nf, const double *X, double *S);
+SQ_API double sq_fem_face_matrix(int nf, const double *X, double *S);
 
 /* The assembled system: K and M over the free DOFs, upper triangle (stype 1). */
 typedef struct {
@@ -37,9 +37,9 @@ typedef struct {
 } sq_fem_system;
 
 /* out is zeroed first; free it with sq_fem_system_free whatever the status. */
-sq_status sq_fem_assemble(sq_ctx *ctx, const sq_mesh *mesh, const sq_material *mat,
+SQ_API sq_status sq_fem_assemble(sq_ctx *ctx, const sq_mesh *mesh, const sq_material *mat,
                           sq_fem_system *out);
-void sq_fem_system_free(sq_fem_system *sys);
+SQ_API void sq_fem_system_free(sq_fem_system *sys);
 
 typedef enum {
     SQ_FEM_OUT_OF_PLANE,
@@ -48,7 +48,7 @@ typedef enum {
     SQ_FEM_RIGID
 } sq_fem_family;
 /* "out_of_plane", "in_plane_radial", "in_plane_tangential", "rigid". */
-extern const char *const sq_fem_family_names[];
+SQ_API extern const char *const sq_fem_family_names[];
 
 typedef struct {
     double frequency_hz;
@@ -78,37 +78,37 @@ typedef struct {
     double tol;              /* ARPACK tolerance (default 1e-12) */
 } sq_fem_options;
 
-void sq_fem_defaults(sq_fem_options *opt);
+SQ_API void sq_fem_defaults(sq_fem_options *opt);
 /* The configuration of the rotor's modal analysis: the rotor (sq_mesh_rotor_config: [disc],
  * [material], [mesh], [hat]) and the options, sq_fem_defaults (no section of their own).
  * Problems are recorded in cfg. */
-void sq_fem_config(sq_config *cfg, sq_mesh_rotor *model, sq_fem_options *opt);
+SQ_API void sq_fem_config(sq_config *cfg, sq_mesh_rotor *model, sq_fem_options *opt);
 /* Assemble, solve, classify.  SQ_ERR_INPUT for more modes than DOFs; SQ_ERR_NOCONV with
  * out->count = the converged modes when ARPACK stops short.  out is zeroed first; free it
  * with sq_fem_result_free whatever the status. */
-sq_status sq_fem_run(sq_ctx *ctx, const sq_mesh *mesh, const sq_material *mat,
+SQ_API sq_status sq_fem_run(sq_ctx *ctx, const sq_mesh *mesh, const sq_material *mat,
                      const sq_fem_options *opt, sq_fem_result *out);
-void sq_fem_result_free(sq_fem_result *result);
+SQ_API void sq_fem_result_free(sq_fem_result *result);
 /* In dir (made when missing): modes.csv (mode, frequency_hz, family, nodal_diameters,
  * nodal_circles, residual), and the axial displacement of each out-of-plane mode on the
  * friction ring, mode_NN.png, the first nine side by side in mode_shapes.png (.svg copies
  * as sq_ctx_set_svg_copies asks).  The result's mesh must still be alive. */
-sq_status sq_fem_write(sq_ctx *ctx, const char *dir, const sq_fem_result *result);
+SQ_API sq_status sq_fem_write(sq_ctx *ctx, const char *dir, const sq_fem_result *result);
 
 /* Family, n and s of one displacement field (3 nnodes) from its ring lattice. */
-void sq_fem_classify(const sq_mesh *mesh, const double *u, sq_fem_mode *mode);
+SQ_API void sq_fem_classify(const sq_mesh *mesh, const double *u, sq_fem_mode *mode);
 
 /* The axial displacement through-thickness average on the ring lattice's corner lines:
  * value[ir * nt + it] for nr radii (ring_r[0] to ring_r[last], corner lines only) and nt
  * angles, as sq_plot_annulus wants.  value has room for ring_nr * ring_nt. */
-void sq_fem_ring_field(const sq_mesh *mesh, const double *u, size_t *nr, size_t *nt,
+SQ_API void sq_fem_ring_field(const sq_mesh *mesh, const double *u, size_t *nr, size_t *nt,
                        double *value);
 
 /* VTK XML unstructured grid with every mode shape as a point vector field. */
-sq_status sq_fem_write_vtu(sq_ctx *ctx, const char *path, const sq_mesh *mesh,
+SQ_API sq_status sq_fem_write_vtu(sq_ctx *ctx, const char *path, const sq_mesh *mesh,
                            const sq_fem_result *modes);
 /* The same model as a CalculiX/Abaqus input deck with a *FREQUENCY step for nmodes. */
-sq_status sq_fem_write_inp(sq_ctx *ctx, const char *path, const sq_mesh *mesh,
+SQ_API sq_status sq_fem_write_inp(sq_ctx *ctx, const char *path, const sq_mesh *mesh,
                            const sq_material *mat, size_t nmodes);
 
 

@@ -20,11 +20,11 @@ typedef struct {
     long order;                    /* 1 = 8-node, 2 = 20-node serendipity hexahedra (default 2) */
 } sq_mesh_options;
 
-void sq_mesh_defaults(sq_mesh_options *opt);
+SQ_API void sq_mesh_defaults(sq_mesh_options *opt);
 
 typedef enum { SQ_HAT_CLAMP_BOLT_CIRCLE, SQ_HAT_CLAMP_FLANGE_FACE } sq_hat_clamp;
 /* Config names of sq_hat_clamp ("bolt_circle", "flange_face"), NULL-terminated. */
-extern const char *const sq_hat_clamp_names[];
+SQ_API extern const char *const sq_hat_clamp_names[];
 
 /* [hat]: a hat-section rotor.  The friction ring is [disc] (b <= r <= a, 0 <= z <= h); a
  * cylindrical wall b - t_w <= r <= b rises from it to a flange r_bore <= r <= b, whose top
@@ -51,12 +51,12 @@ typedef struct {
 
 /* Every default of the rotor model: sq_mesh_defaults' mesh, no hat (clamp bolt_circle when
  * one is enabled), the disc zeroed (its keys are required). */
-void sq_mesh_rotor_defaults(sq_mesh_rotor *model);
+SQ_API void sq_mesh_rotor_defaults(sq_mesh_rotor *model);
 /* Read [disc], [material], [mesh] and [hat], starting from sq_mesh_rotor_defaults; problems
  * are recorded in cfg. */
-void sq_mesh_rotor_config(sq_config *cfg, sq_mesh_rotor *model);
+SQ_API void sq_mesh_rotor_config(sq_config *cfg, sq_mesh_rotor *model);
 /* Check counts, order, edges and the hat geometry (exit-2 problems, with keys). */
-sq_status sq_mesh_rotor_check(sq_ctx *ctx, const sq_mesh_rotor *model);
+SQ_API sq_status sq_mesh_rotor_check(sq_ctx *ctx, const sq_mesh_rotor *model);
 
 /* A hexahedral mesh.  Node order in each element is CalculiX's/Abaqus's (and VTK's):
  * corners 1-4 of the bottom face, 5-8 of the top face, then mid-side nodes 9-12 (bottom),
@@ -79,13 +79,13 @@ typedef struct {
 
 /* Natural coordinates (xi, eta, zeta in {-1, 0, 1}) of a hexahedron's nodes in the order
  * above: 20 rows, the first 8 being the 8-node element's. */
-const signed char (*sq_mesh_hex_nodes(void))[3];
+SQ_API const signed char (*sq_mesh_hex_nodes(void))[3];
 /* Natural coordinates (u, v) of a serendipity quadrilateral face's 4 or 8 nodes: corners
  * (-1,-1) (1,-1) (1,1) (-1,1), then the mid-sides (0,-1) (1,0) (0,1) (-1,0). */
-const signed char (*sq_mesh_quad_nodes(void))[2];
+SQ_API const signed char (*sq_mesh_quad_nodes(void))[2];
 
-sq_status sq_mesh_rotor_build(sq_ctx *ctx, const sq_mesh_rotor *model, sq_mesh *out);
-void sq_mesh_free(sq_mesh *mesh);
+SQ_API sq_status sq_mesh_rotor_build(sq_ctx *ctx, const sq_mesh_rotor *model, sq_mesh *out);
+SQ_API void sq_mesh_free(sq_mesh *mesh);
 
 /* ---- brake pads ----------------------------------------------------------------------- */
 
@@ -120,11 +120,11 @@ typedef struct {
 /* Mesh `pad` against the rotor mesh `rotor` of the disc `disc` (its thickness places the
  * outer pad).  SQ_ERR_INPUT when the pad covers no element of the rotor mesh.  out is zeroed
  * first; free it with sq_mesh_pad_mesh_free whatever the status. */
-sq_status sq_mesh_pad_build(sq_ctx *ctx, const sq_mesh *rotor, const sq_disc *disc,
+SQ_API sq_status sq_mesh_pad_build(sq_ctx *ctx, const sq_mesh *rotor, const sq_disc *disc,
                             const sq_mesh_pad *pad, sq_mesh_pad_mesh *out);
-void sq_mesh_pad_mesh_free(sq_mesh_pad_mesh *p);
+SQ_API void sq_mesh_pad_mesh_free(sq_mesh_pad_mesh *p);
 /* The node at lattice line (i, j, k) of r, z, theta, or -1. */
-int sq_mesh_pad_node(const sq_mesh_pad_mesh *p, long i, long j, long k);
+SQ_API int sq_mesh_pad_node(const sq_mesh_pad_mesh *p, long i, long j, long k);
 
 #ifdef __cplusplus
 }

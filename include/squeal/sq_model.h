@@ -13,7 +13,7 @@ extern "C" {
 typedef enum { SQ_EDGE_CLAMPED, SQ_EDGE_SIMPLY_SUPPORTED, SQ_EDGE_FREE } sq_edge;
 
 /* Names accepted in config files, indexed by sq_edge ("clamped", ...), NULL-terminated. */
-extern const char *const sq_edge_names[];
+SQ_API extern const char *const sq_edge_names[];
 
 /* An isotropic linear-elastic material. */
 typedef struct {
@@ -34,18 +34,18 @@ typedef struct {
 
 /* What [disc] may leave out: inner_edge = clamped, outer_edge = free.  The geometry and the
  * material have no default (zero here; the loader requires them). */
-void sq_disc_defaults(sq_disc *disc);
+SQ_API void sq_disc_defaults(sq_disc *disc);
 /* Read [disc] and [material] (see README for keys, units and ranges), starting from
  * sq_disc_defaults.  Problems are recorded in cfg (see sq_config_finish). */
-void sq_disc_load(sq_config *cfg, sq_disc *disc);
+SQ_API void sq_disc_load(sq_config *cfg, sq_disc *disc);
 /* Read a [material] or [material NAME] section into m (every key required). */
-void sq_material_load(sq_config *cfg, const char *section, sq_material *m);
+SQ_API void sq_material_load(sq_config *cfg, const char *section, sq_material *m);
 
 /* Flexural rigidity D = E h^3 / (12 (1 - nu^2)), N m. */
-double sq_disc_rigidity(const sq_disc *disc);
+SQ_API double sq_disc_rigidity(const sq_disc *disc);
 /* Frequency (Hz) from the frequency parameter lambda^2 = omega a^2 sqrt(rho h / D). */
-double sq_disc_frequency_hz(const sq_disc *disc, double lambda2);
-double sq_disc_lambda2(const sq_disc *disc, double frequency_hz);
+SQ_API double sq_disc_frequency_hz(const sq_disc *disc, double lambda2);
+SQ_API double sq_disc_lambda2(const sq_disc *disc, double frequency_hz);
 
 #ifdef __cplusplus
 }

@@ -43,46 +43,46 @@ typedef struct {
 } sq_plate_options;
 
 /* The defaults quoted above: the one place they are written. */
-void sq_plate_defaults(sq_plate_options *opt);
+SQ_API void sq_plate_defaults(sq_plate_options *opt);
 /* Read the optional [modes] section (count, fmax_hz, max_diameters), starting from
  * sq_plate_defaults.  fmax_hz without count asks for every mode up to fmax_hz (count = 0).
  * Problems are recorded in cfg. */
-void sq_plate_config(sq_config *cfg, sq_plate_options *opt);
+SQ_API void sq_plate_config(sq_config *cfg, sq_plate_options *opt);
 /* Exact modes from the 4x4 (2x2 for a solid disc) boundary determinant. */
-sq_status sq_plate_run(sq_ctx *ctx, const sq_disc *disc, const sq_plate_options *opt,
+SQ_API sq_status sq_plate_run(sq_ctx *ctx, const sq_disc *disc, const sq_plate_options *opt,
                        sq_plate_result *result);
 /* Frees what a result holds (not the struct); NULL and a zeroed result are accepted. */
-void sq_plate_result_free(sq_plate_result *result);
+SQ_API void sq_plate_result_free(sq_plate_result *result);
 /* Into dir (created when missing): modes.csv (frequency_hz, nodal_diameters, nodal_circles,
  * lambda2, multiplicity) and, when the result has shapes, radial_shapes.csv (W of each mode
  * on 101 radii) and mode_shapes.png (the first nine modes on the disc). */
-sq_status sq_plate_write(sq_ctx *ctx, const char *dir, const sq_plate_result *result);
+SQ_API sq_status sq_plate_write(sq_ctx *ctx, const char *dir, const sq_plate_result *result);
 
 /* The lowest `count` modes with n nodal diameters (rigid-body motions excluded). */
-sq_status sq_plate_modes_of_order(sq_ctx *ctx, const sq_disc *disc, int n, size_t count,
+SQ_API sq_status sq_plate_modes_of_order(sq_ctx *ctx, const sq_disc *disc, int n, size_t count,
                                   sq_plate_result *result);
 
 /* Radial shape W(r) of a mode (unit maximum). */
-double sq_plate_mode_shape(const sq_plate_mode *mode, const sq_disc *disc, double r);
+SQ_API double sq_plate_mode_shape(const sq_plate_mode *mode, const sq_disc *disc, double r);
 /* Residuals of the two boundary conditions at each edge, scaled to be dimensionless
  * (0 for an exact root): res[0], res[1] at r = b; res[2], res[3] at r = a. */
-void sq_plate_mode_residuals(const sq_plate_mode *mode, const sq_disc *disc, double res[4]);
+SQ_API void sq_plate_mode_residuals(const sq_plate_mode *mode, const sq_disc *disc, double res[4]);
 
 /* ---- Equivalent plate fitted to measured frequencies ---- */
 
 typedef enum { SQ_PLATE_FIT_THICKNESS, SQ_PLATE_FIT_YOUNGS_MODULUS } sq_plate_fit_parameter;
 /* Names accepted in config files, indexed by sq_plate_fit_parameter, NULL-terminated. */
-extern const char *const sq_plate_fit_parameter_names[];
+SQ_API extern const char *const sq_plate_fit_parameter_names[];
 
 typedef struct {
     sq_plate_fit_parameter parameter; /* the one fitted; default thickness */
 } sq_plate_fit_options;
 
 /* The default quoted above: the one place it is written. */
-void sq_plate_fit_defaults(sq_plate_fit_options *opt);
+SQ_API void sq_plate_fit_defaults(sq_plate_fit_options *opt);
 /* Read the optional [fit] section (parameter = thickness | youngs_modulus), starting from
  * sq_plate_fit_defaults.  Problems are recorded in cfg. */
-void sq_plate_fit_config(sq_config *cfg, sq_plate_fit_options *opt);
+SQ_API void sq_plate_fit_config(sq_config *cfg, sq_plate_fit_options *opt);
 
 /* A measured natural frequency, optionally labelled with its mode (n, s). */
 typedef struct {
@@ -94,7 +94,7 @@ typedef struct {
 
 /* Read CSV with header frequency_hz[,nodal_diameters,nodal_circles]; every problem is
  * reported ("file:line: ..."), SQ_ERR_INPUT.  Free *out with free(). */
-sq_status sq_plate_measured_load(sq_ctx *ctx, const char *path, sq_plate_measured **out,
+SQ_API sq_status sq_plate_measured_load(sq_ctx *ctx, const char *path, sq_plate_measured **out,
                                  size_t *count);
 
 /* One measured frequency paired with a model mode of the fitted plate. */
@@ -122,14 +122,14 @@ typedef struct {
  * without labels the pairing is the order-preserving assignment of least misfit, in
  * which a double mode (n > 0) may take two measured peaks (a split doublet).  `source`
  * names the measured list in messages. */
-sq_status sq_plate_fit_run(sq_ctx *ctx, const sq_disc *disc, const sq_plate_fit_options *opt,
+SQ_API sq_status sq_plate_fit_run(sq_ctx *ctx, const sq_disc *disc, const sq_plate_fit_options *opt,
                            const sq_plate_measured *measured, size_t count, const char *source,
                            sq_plate_fit_result *result);
 /* Frees what a result holds (not the struct); NULL and a zeroed result are accepted. */
-void sq_plate_fit_result_free(sq_plate_fit_result *result);
+SQ_API void sq_plate_fit_result_free(sq_plate_fit_result *result);
 /* Into dir (created when missing): fit.csv (measured_hz, model_hz, nodal_diameters,
  * nodal_circles, deviation_percent; the fitted value in its comment). */
-sq_status sq_plate_fit_write(sq_ctx *ctx, const char *dir, const sq_plate_fit_result *result);
+SQ_API sq_status sq_plate_fit_write(sq_ctx *ctx, const char *dir, const sq_plate_fit_result *result);
 
 #ifdef __cplusplus
 }

@@ -29,17 +29,17 @@ typedef struct {
 } sq_plot_axes;
 
 /* Curves and points on shared axes. */
-sq_status sq_plot_xy(sq_ctx *ctx, const char *path, const sq_plot_axes *axes,
+SQ_API sq_status sq_plot_xy(sq_ctx *ctx, const char *path, const sq_plot_axes *axes,
                      const sq_plot_series *series, size_t nseries);
 
 /* Several x-y panels stacked vertically in one file (time histories of several DOFs). */
-sq_status sq_plot_panels(sq_ctx *ctx, const char *path, const sq_plot_axes *axes,
+SQ_API sq_status sq_plot_panels(sq_ctx *ctx, const char *path, const sq_plot_axes *axes,
                          const sq_plot_series *series, size_t npanels);
 
 /* A field on an annulus (or disc when r_inner = 0), sampled on a polar grid:
  * value[i * ntheta + j] at r_i (nr values from r_inner to r_outer) and
  * theta_j = 2 pi j / ntheta.  Drawn as a filled contour map with a colour bar. */
-sq_status sq_plot_annulus(sq_ctx *ctx, const char *path, const char *title, double r_inner,
+SQ_API sq_status sq_plot_annulus(sq_ctx *ctx, const char *path, const char *title, double r_inner,
                           double r_outer, size_t nr, size_t ntheta, const double *value);
 
 /* Several annulus fields in a grid of panels (first mode shapes). */
@@ -47,12 +47,12 @@ typedef struct {
     const char *title;
     const double *value;  /* nr x ntheta as above */
 } sq_plot_annulus_panel;
-sq_status sq_plot_annulus_grid(sq_ctx *ctx, const char *path, double r_inner, double r_outer,
+SQ_API sq_status sq_plot_annulus_grid(sq_ctx *ctx, const char *path, double r_inner, double r_outer,
                                size_t nr, size_t ntheta, const sq_plot_annulus_panel *panels,
                                size_t npanels);
 
 /* A colour map of z over a regular grid: z[i * ny + j] at (x_i, y_j). */
-sq_status sq_plot_map(sq_ctx *ctx, const char *path, const sq_plot_axes *axes,
+SQ_API sq_status sq_plot_map(sq_ctx *ctx, const char *path, const sq_plot_axes *axes,
                       const double *x, size_t nx, const double *y, size_t ny, const double *z,
                       const char *zlabel);
 

@@ -29,22 +29,22 @@ typedef enum {
 /* An nrow x ncol matrix from nnz triplets (row[k], col[k], x[k]) (0-based), duplicates
  * summed.  With a triangular storage, an entry in the other triangle counts as its mirror
  * image.  SQ_ERR_INPUT (an index out of range), SQ_ERR_NOMEM. */
-sq_status sq_sparse_from_triplets(sq_ctx *ctx, size_t nrow, size_t ncol, size_t nnz,
+SQ_API sq_status sq_sparse_from_triplets(sq_ctx *ctx, size_t nrow, size_t ncol, size_t nnz,
                                   const int *row, const int *col, const double *x,
                                   sq_sparse_storage storage, sq_sparse **out);
 /* A real Matrix Market (coordinate or array) matrix from `path`, as stored there
  * (a symmetric file keeps one triangle).  `what` names the matrix in messages ("mass
  * matrix"; NULL: "matrix").  SQ_ERR_IO (cannot open), SQ_ERR_INPUT (not Matrix Market,
  * pattern or complex), SQ_ERR_NOMEM. */
-sq_status sq_sparse_read(sq_ctx *ctx, const char *path, const char *what, sq_sparse **out);
-void sq_sparse_free(sq_sparse *A);
+SQ_API sq_status sq_sparse_read(sq_ctx *ctx, const char *path, const char *what, sq_sparse **out);
+SQ_API void sq_sparse_free(sq_sparse *A);
 
-size_t sq_sparse_rows(const sq_sparse *A);
-size_t sq_sparse_cols(const sq_sparse *A);
-size_t sq_sparse_nnz(const sq_sparse *A);        /* entries stored */
-sq_sparse_storage sq_sparse_storage_of(const sq_sparse *A);
+SQ_API size_t sq_sparse_rows(const sq_sparse *A);
+SQ_API size_t sq_sparse_cols(const sq_sparse *A);
+SQ_API size_t sq_sparse_nnz(const sq_sparse *A);        /* entries stored */
+SQ_API sq_sparse_storage sq_sparse_storage_of(const sq_sparse *A);
 /* y = A x (x: cols, y: rows; a triangular storage acts as the whole symmetric matrix). */
-sq_status sq_sparse_mul(sq_ctx *ctx, const sq_sparse *A, const double *x, double *y);
+SQ_API sq_status sq_sparse_mul(sq_ctx *ctx, const sq_sparse *A, const double *x, double *y);
 
 /* A matrix assembled from triplets added one by one (finite-element style): entries with a
  * negative index (a constrained DOF) or a zero value are dropped, duplicates summed when
@@ -52,13 +52,13 @@ sq_status sq_sparse_mul(sq_ctx *ctx, const sq_sparse *A, const double *x, double
  * and so does every later add and sq_sparse_builder_finish. */
 typedef struct sq_sparse_builder sq_sparse_builder;
 
-sq_status sq_sparse_builder_create(sq_ctx *ctx, size_t nrow, size_t ncol,
+SQ_API sq_status sq_sparse_builder_create(sq_ctx *ctx, size_t nrow, size_t ncol,
                                    sq_sparse_builder **out);
-sq_status sq_sparse_builder_add(sq_sparse_builder *b, long row, long col, double x);
-size_t sq_sparse_builder_count(const sq_sparse_builder *b); /* triplets kept */
-sq_status sq_sparse_builder_finish(sq_ctx *ctx, const sq_sparse_builder *b,
+SQ_API sq_status sq_sparse_builder_add(sq_sparse_builder *b, long row, long col, double x);
+SQ_API size_t sq_sparse_builder_count(const sq_sparse_builder *b); /* triplets kept */
+SQ_API sq_status sq_sparse_builder_finish(sq_ctx *ctx, const sq_sparse_builder *b,
                                    sq_sparse_storage storage, sq_sparse **out);
-void sq_sparse_builder_free(sq_sparse_builder *b);
+SQ_API void sq_sparse_builder_free(sq_sparse_builder *b);
 
 /* ---- eigensolvers --------------------------------------------------------------------- */
 
@@ -83,7 +83,7 @@ typedef struct {
     sq_sparse_eigen_method method; /* default SQ_SPARSE_EIGEN_AUTO */
 } sq_sparse_eigen_options;
 
-void sq_sparse_eigen_defaults(sq_sparse_eigen_options *opt);
+SQ_API void sq_sparse_eigen_defaults(sq_sparse_eigen_options *opt);
 
 typedef struct {
     size_t n;          /* order of K and M */
@@ -103,17 +103,17 @@ typedef struct {
  * factorised), SQ_ERR_NOCONV (ARPACK stopped before every wanted pair converged: out holds
  * the `converged` pairs it has), SQ_ERR_LIBRARY, SQ_ERR_NOMEM.
  * out is zeroed first; free it with sq_sparse_eigen_result_free whatever the status. */
-sq_status sq_sparse_eigen_solve(sq_ctx *ctx, const sq_sparse *K, const sq_sparse *M,
+SQ_API sq_status sq_sparse_eigen_solve(sq_ctx *ctx, const sq_sparse *K, const sq_sparse *M,
                                 const sq_sparse_eigen_options *opt,
                                 sq_sparse_eigen_result *out);
-void sq_sparse_eigen_result_free(sq_sparse_eigen_result *r);
+SQ_API void sq_sparse_eigen_result_free(sq_sparse_eigen_result *r);
 
 /* Process-wide: CHOLMOD's (SuiteSparse's) allocations of 4 MB and more are advised onto
  * transparent huge pages (Linux; elsewhere nothing changes).  Fewer page faults and TLB
  * misses in large factorisations; blocks are still malloc's.  Idempotent and thread-safe
  * (the swap happens once); call it at program start, before any CHOLMOD call (squeal's CLI
  * does), since a block allocated before the swap is still freed by free(). */
-void sq_sparse_use_huge_pages(void);
+SQ_API void sq_sparse_use_huge_pages(void);
 
 #ifdef __cplusplus
 }

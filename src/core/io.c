@@ -55,21 +55,13 @@ sq_status sq_make_dirs(sq_ctx *ctx, const char *dir)
     return SQ_OK;
 }
 
-/* dir/name into *path after making dir; the status of the first failure. */
-static sq_status output_path(sq_ctx *ctx, const char *dir, const char *name, char **path)
+sq_status sq_output_path(sq_ctx *ctx, const char *dir, const char *name, char **path)
 {
     *path = NULL;
     sq_status s = sq_make_dirs(ctx, dir);
     if (s == SQ_OK && !(*path = sq_path_join(ctx, dir, name)))
         s = SQ_ERR_NOMEM;
     return s;
-}
-
-char *sq_output_path(sq_ctx *ctx, const char *dir, const char *name)
-{
-    char *path;
-    output_path(ctx, dir, name, &path);
-    return path;
 }
 
 sq_status sq_output_open(sq_ctx *ctx, const char *path, sq_output *out)
@@ -152,7 +144,7 @@ sq_status sq_csv_write_in(sq_ctx *ctx, const char *dir, const char *name, size_t
                           const char *comment)
 {
     char *path;
-    sq_status s = output_path(ctx, dir, name, &path);
+    sq_status s = sq_output_path(ctx, dir, name, &path);
     if (s != SQ_OK)
         return s;
     sq_table t = {rows, cols, header, data};

@@ -144,10 +144,12 @@ static sq_status plot_all(sq_ctx *ctx, const char *dir, const sq_dyn_model *m,
         ser[j] = (sq_plot_series){r->t, col + j * nt, nt, labels[j], SQ_PLOT_LINE, 0, 0};
     }
     snprintf(name, sizeof name, "time_history.%s", ext);
-    char *path = sq_output_path(ctx, dir, name);
+    char *path;
+    s = sq_output_path(ctx, dir, name, &path);
     sq_plot_axes ax = {"Time histories", "time (s)", "displacement (m)", 0, 0, 900,
                        (int)(200 * (n < 2 ? 2 : n))};
-    s = path ? sq_plot_panels(ctx, path, &ax, ser, n) : SQ_ERR_IO;
+    if (s == SQ_OK)
+        s = sq_plot_panels(ctx, path, &ax, ser, n);
     free(path);
     for (size_t j = 0; s == SQ_OK && j < n; j++) {
         if (!m->phase[j])
@@ -163,8 +165,9 @@ static sq_status plot_all(sq_ctx *ctx, const char *dir, const sq_dyn_model *m,
         snprintf(yl, sizeof yl, "%s velocity (m/s)", m->dofs[j].name);
         snprintf(name, sizeof name, "phase_%s.%s", m->dofs[j].name, ext);
         sq_plot_axes pa = {title, xl, yl, 0, 0, 700, 600};
-        path = sq_output_path(ctx, dir, name);
-        s = path ? sq_plot_xy(ctx, path, &pa, ph, 2) : SQ_ERR_IO;
+        s = sq_output_path(ctx, dir, name, &path);
+        if (s == SQ_OK)
+            s = sq_plot_xy(ctx, path, &pa, ph, 2);
         free(path);
     }
     if (s == SQ_OK && r->nfreq > 1) {
@@ -175,10 +178,11 @@ static sq_status plot_all(sq_ctx *ctx, const char *dir, const sq_dyn_model *m,
                                       SQ_PLOT_LINE, 0, 0};
         }
         snprintf(name, sizeof name, "spectrum.%s", ext);
-        path = sq_output_path(ctx, dir, name);
+        s = sq_output_path(ctx, dir, name, &path);
         sq_plot_axes sa = {"Spectrum of the analysed part", "frequency (Hz)", "amplitude (m)", 0,
                            0, 900, 600};
-        s = path ? sq_plot_xy(ctx, path, &sa, ser, n) : SQ_ERR_IO;
+        if (s == SQ_OK)
+            s = sq_plot_xy(ctx, path, &sa, ser, n);
         free(path);
     }
 done:

@@ -52,10 +52,10 @@ static sq_status plot(sq_ctx *ctx, const char *dir, const sq_dyn_sweep_options *
                       const sq_dyn_sweep_result *r)
 {
     char title[256];
-    char *path = sq_output_path(ctx, dir, "sweep.png"); /* the plot module adds sweep.svg on request */
-    if (!path)
-        return SQ_ERR_IO;
-    sq_status s;
+    char *path; /* sweep.png: the plot module adds sweep.svg on request */
+    sq_status s = sq_output_path(ctx, dir, "sweep.png", &path);
+    if (s != SQ_OK)
+        return s;
     if (r->naxis == 2 && r->n0 > 1 && r->n1 > 1) {
         snprintf(title, sizeof title, "Largest real part of the eigenvalues (1/s)");
         sq_plot_axes ax = {title, opt->axis[0].path, opt->axis[1].path, 0, 0, 800, 650};

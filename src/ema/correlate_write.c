@@ -67,9 +67,9 @@ static sq_status write_mac(sq_ctx *ctx, const char *dir, const char *method,
     sq_status st = sq_csv_write_in(ctx, dir, name, n, 3, mh, m, "modal assurance criterion");
     free(m);
     snprintf(name, sizeof name, "mac_%s.png", method);
-    char *path = st ? NULL : sq_output_path(ctx, dir, name);
-    if (!st)
-        st = path ? sq_ema_plot_mac(ctx, path, c) : SQ_ERR_IO;
+    char *path = NULL;
+    if (!st && !(st = sq_output_path(ctx, dir, name, &path)))
+        st = sq_ema_plot_mac(ctx, path, c);
     free(path);
     return st;
 }

@@ -79,18 +79,19 @@ sq_status sq_ema_fit_write(sq_ctx *ctx, const char *dir, const sq_ema_fit_result
     st = write_shapes(ctx, dir, r);
     if (!st)
         st = write_poles(ctx, dir, &r->stab);
-    char *path = st ? NULL : sq_output_path(ctx, dir, "stabilisation.png");
-    if (!st)
-        st = path ? sq_ema_plot_stab(ctx, path, &r->frf, &r->stab) : SQ_ERR_IO;
+    char *path = NULL;
+    if (!st && !(st = sq_output_path(ctx, dir, "stabilisation.png", &path)))
+        st = sq_ema_plot_stab(ctx, path, &r->frf, &r->stab);
     free(path);
-    path = st ? NULL : sq_output_path(ctx, dir, "synthesis.png");
-    if (!st)
-        st = path ? sq_ema_plot_synth(ctx, path, &r->frf, &r->modal) : SQ_ERR_IO;
+    path = NULL;
+    if (!st && !(st = sq_output_path(ctx, dir, "synthesis.png", &path)))
+        st = sq_ema_plot_synth(ctx, path, &r->frf, &r->modal);
     free(path);
     sq_uff_file shapes;
     if (!st && !(st = sq_ema_modal_to_uff(ctx, &r->frf, &r->modal, &shapes))) {
-        path = sq_output_path(ctx, dir, "shapes.uff");
-        st = path ? sq_uff_write(ctx, path, &shapes, 0) : SQ_ERR_IO;
+        path = NULL;
+        if (!(st = sq_output_path(ctx, dir, "shapes.uff", &path)))
+            st = sq_uff_write(ctx, path, &shapes, 0);
         free(path);
         sq_uff_file_free(&shapes);
     }

@@ -112,13 +112,13 @@ sq_status sq_ema_frf_write(sq_ctx *ctx, const char *dir, const sq_ema_hammer *re
     sq_status st = uff_functions(ctx, rec, result, &u);
     if (!st)
         st = write_frf_csv(ctx, dir, rec, result);
-    char *path = st ? NULL : sq_output_path(ctx, dir, "frf.uff");
-    if (!st)
-        st = path ? sq_uff_write(ctx, path, &u, 0) : SQ_ERR_IO;
+    char *path = NULL;
+    if (!st && !(st = sq_output_path(ctx, dir, "frf.uff", &path)))
+        st = sq_uff_write(ctx, path, &u, 0);
     free(path);
-    path = st ? NULL : sq_output_path(ctx, dir, "frf");
-    if (!st)
-        st = path ? sq_ema_plot_frf(ctx, path, &result->frf, result->coherence) : SQ_ERR_IO;
+    path = NULL;
+    if (!st && !(st = sq_output_path(ctx, dir, "frf", &path)))
+        st = sq_ema_plot_frf(ctx, path, &result->frf, result->coherence);
     free(path);
     if (!st)
         st = write_impacts(ctx, dir, result);
