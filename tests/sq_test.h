@@ -7,6 +7,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
+
+#include "squeal/sq_core.h"
 
 static int sq_test_failures = 0;
 static int sq_test_checks = 0;
@@ -92,5 +95,35 @@ static inline const char *sq_test_source(const char *rel, char *buf, size_t size
         printf("SKIP: %s\n", why);                                                           \
         return 77;                                                                           \
     } while (0)
+
+/* A write function under test: writes its files into dir from what arg points to. */
+typedef sq_status (*sq_test_write_fn)(sq_ctx *ctx, const char *dir, const void *arg);
+
+/* Fail allocation 0, 1, 2, ... of a write until it succeeds (only SQ_ERR_NOMEM before);
+ * then every one of the nfile files is in dir (and is removed). */
+static inline void sq_test_fail_until_written(sq_ctx *ctx, const char *name, sq_test_write_fn fn,
+                                              const char *dir, const void *arg,
+                                              const char *const *files, size_t nfile)
+{
+    sq_status s = SQ_ERR_NOMEM;
+    long k = 0, failures = 0;
+    for (; s == SQ_ERR_NOMEM && k < 1000; k++) {
+        sq_ctx_fail_alloc_after(ctx, k);
+        s = fn(ctx, dir, arg);
+        if (s != SQ_OK && s != SQ_ERR_NOMEM)
+            fprintf(stderr, "%s, allocation %ld: %s\n", name, k, sq_ctx_last_error(ctx));
+        SQ_CHECK(s == SQ_OK || s == SQ_ERR_NOMEM, "only success or out of memory");
+        failures += s == SQ_ERR_NOMEM;
+    }
+    sq_ctx_fail_alloc_after(ctx, -1);
+    printf("%s: %ld allocations made to fail\n", name, failures);
+    SQ_CHECK(failures > 0 && s == SQ_OK, "allocations failed, then the write succeeded");
+    for (size_t i = 0; i < nfile; i++) {
+        char path[256];
+        snprintf(path, sizeof path, "%s/%s", dir, files[i]);
+        SQ_CHECK(access(path, F_OK) == 0, files[i]);
+        remove(path);
+    }
+}
 
 #endif

@@ -33,9 +33,6 @@ static void test_config(sq_ctx *ctx)
                     SQ_OK, ctx);
     if (!cfg)
         return;
-    SAME_AS_DEFAULTS(sq_ema_fit_options, sq_ema_fit_defaults, sq_ema_fit_config, "fit");
-    SAME_AS_DEFAULTS(sq_ema_correlate_options, sq_ema_correlate_defaults,
-                     sq_ema_correlate_config, "correlate");
     SAME_AS_DEFAULTS(sq_ema_frf_options, sq_ema_frf_defaults, sq_ema_frf_config, "frf");
     SQ_CHECK(sq_config_finish(ctx, cfg) == SQ_OK, "an empty [frf] is accepted");
     sq_config_free(cfg);
@@ -59,7 +56,6 @@ static void test_config(sq_ctx *ctx)
     sq_config_free(cfg);
 }
 
-typedef sq_status (*write_fn)(sq_ctx *ctx, const char *dir, const void *data);
 
 typedef struct {
     const sq_ema_hammer *rec;
@@ -86,31 +82,6 @@ static sq_status write_correlate(sq_ctx *ctx, const char *dir, const void *data)
 {
     const correlate_data *d = data;
     return sq_ema_correlate_write(ctx, dir, d->test, d->an, d->c, 2);
-}
-
-/* Fail allocation 0, 1, 2, ... until the write succeeds; then every file is there. */
-static void fail_until_written(sq_ctx *ctx, const char *name, write_fn fn, const char *dir,
-                               const void *data, const char *const *files, size_t nfile)
-{
-    sq_status s = SQ_ERR_NOMEM;
-    long k = 0, failures = 0;
-    for (; s == SQ_ERR_NOMEM && k < 1000; k++) {
-        sq_ctx_fail_alloc_after(ctx, k);
-        s = fn(ctx, dir, data);
-        if (s != SQ_OK && s != SQ_ERR_NOMEM)
-            fprintf(stderr, "%s, allocation %ld: %s\n", name, k, sq_ctx_last_error(ctx));
-        SQ_CHECK(s == SQ_OK || s == SQ_ERR_NOMEM, "only success or out of memory");
-        failures += s == SQ_ERR_NOMEM;
-    }
-    sq_ctx_fail_alloc_after(ctx, -1);
-    printf("%s: %ld allocations made to fail\n", name, failures);
-    SQ_CHECK(failures > 0 && s == SQ_OK, "allocations failed, then the write succeeded");
-    for (size_t i = 0; i < nfile; i++) {
-        char path[256];
-        snprintf(path, sizeof path, "%s/%s", dir, files[i]);
-        SQ_CHECK(access(path, F_OK) == 0, files[i]);
-        remove(path);
-    }
 }
 
 static void test_write(sq_ctx *ctx)
@@ -145,7 +116,7 @@ static void test_write(sq_ctx *ctx)
                                             "frf_magnitude.png", "frf_phase.png",
                                             "frf_coherence.png"};
         frf_data d = {&rec, &fr};
-        fail_until_written(ctx, "frf write", write_frf, out, &d, files, 6);
+        sq_test_fail_until_written(ctx, "frf write", write_frf, out, &d, files, 6);
     }
     SQ_CHECK_STATUS(ema_test_to_uff(ctx, &fr.frf, &uff), SQ_OK, ctx);
     sq_ema_fit_options opt;
@@ -157,14 +128,14 @@ static void test_write(sq_ctx *ctx)
     if (sq_test_failures == 0) {
         static const char *const files[] = {"modes.csv", "shapes.csv", "poles.csv",
                                             "stabilisation.png", "synthesis.png", "shapes.uff"};
-        fail_until_written(ctx, "fit write (lscf)", write_fit, out, &fit, files, 6);
+        sq_test_fail_until_written(ctx, "fit write (lscf)", write_fit, out, &fit, files, 6);
     }
     sq_ema_fit_result_free(&fit);
     opt.method = SQ_EMA_FIT_PEAK;
     SQ_CHECK_STATUS(sq_ema_fit_run(ctx, &uff, &opt, &fit), SQ_OK, ctx);
     if (sq_test_failures == 0) {
         static const char *const files[] = {"modes.csv"};
-        fail_until_written(ctx, "fit write (peak)", write_fit, out, &fit, files, 1);
+        sq_test_fail_until_written(ctx, "fit write (peak)", write_fit, out, &fit, files, 1);
     }
     SQ_CHECK_STATUS(sq_ema_modes_read(ctx, an_path, &an), SQ_OK, ctx);
     SQ_CHECK_STATUS(sq_ema_modes_read(ctx, te_path, &te), SQ_OK, ctx);
@@ -175,7 +146,7 @@ static void test_write(sq_ctx *ctx)
         SQ_CHECK_STATUS(sq_ema_correlate_run(ctx, &an, &an, NULL, &c[1]), SQ_OK, ctx);
         static const char *const files[] = {"correlation.csv", "mac_fe.csv", "mac_fe.png"};
         correlate_data d = {&an, analyses, c};
-        fail_until_written(ctx, "correlate write", write_correlate, out, &d, files, 3);
+        sq_test_fail_until_written(ctx, "correlate write", write_correlate, out, &d, files, 3);
     }
     sq_ema_correlate_result_free(&c[0]);
     sq_ema_correlate_result_free(&c[1]);
@@ -184,7 +155,7 @@ static void test_write(sq_ctx *ctx)
     if (sq_test_failures == 0) {
         static const char *const files[] = {"correlation.csv"};
         correlate_data d = {&te, analyses, c};
-        fail_until_written(ctx, "correlate write (by frequency)", write_correlate, out, &d,
+        sq_test_fail_until_written(ctx, "correlate write (by frequency)", write_correlate, out, &d,
                            files, 1);
     }
     sq_ema_correlate_result_free(&c[0]);

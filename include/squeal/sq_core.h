@@ -96,6 +96,12 @@ SQ_API sq_status sq_progress(sq_ctx *ctx, double fraction, const char *stage);
 SQ_API void *sq_calloc(sq_ctx *ctx, size_t count, size_t size);
 SQ_API void *sq_malloc(sq_ctx *ctx, size_t count, size_t size);
 SQ_API void *sq_realloc(sq_ctx *ctx, void *block, size_t count, size_t size);
+/* free() each of the n blocks (NULL ones included): the body of a result's _free. */
+SQ_API void sq_free_all(void *const *blocks, size_t n);
+/* sq_free_all of the pointers listed: SQ_FREE_ALL(r->time, r->value, r->names). */
+#define SQ_FREE_ALL(...)                                                                     \
+    sq_free_all((void *const[]){__VA_ARGS__},                                                \
+                sizeof((void *const[]){__VA_ARGS__}) / sizeof(void *))
 /* A copy of s from sq_malloc (NULL for NULL s or when memory runs out). */
 SQ_API char *sq_strdup(sq_ctx *ctx, const char *s);
 

@@ -164,9 +164,6 @@ typedef struct {
     int spectrum;             /* 1: compute the spectrum and dominant frequency (default 1) */
 } sq_dyn_simulate_options;
 SQ_API void sq_dyn_simulate_defaults(sq_dyn_simulate_options *opt);
-/* The defaults; the options have no keys of their own in the file (the [simulate] keys
- * belong to the model, sq_dyn_model_create). */
-SQ_API void sq_dyn_simulate_config(sq_config *cfg, sq_dyn_simulate_options *opt);
 
 /* Integrate the model over [simulate] duration into a caller-owned result (zeroed
  * first; opt NULL: the defaults).  Free with sq_dyn_simulate_result_free whatever it
@@ -211,8 +208,6 @@ typedef struct {
     int max_iterations;       /* Newton iterations for the equilibrium (default 100) */
 } sq_dyn_stability_options;
 SQ_API void sq_dyn_stability_defaults(sq_dyn_stability_options *opt);
-/* The defaults; no config keys of their own (the model is the input). */
-SQ_API void sq_dyn_stability_config(sq_config *cfg, sq_dyn_stability_options *opt);
 
 /* Solve the steady-sliding equilibrium and the eigenvalues of the sliding equations'
  * Jacobian there, into a caller-owned result (zeroed first; opt NULL: the defaults).
@@ -254,8 +249,6 @@ typedef struct {
 } sq_dyn_sweep_options;
 /* No axes (the caller adds one or two), no simulation, every point. */
 SQ_API void sq_dyn_sweep_defaults(sq_dyn_sweep_options *opt);
-/* The defaults; the axes are arguments, not config keys. */
-SQ_API void sq_dyn_sweep_config(sq_config *cfg, sq_dyn_sweep_options *opt);
 
 typedef struct {
     size_t naxis, n0, n1, npoint; /* n1 = 1 for one axis; point p = i0 * n1 + i1 */

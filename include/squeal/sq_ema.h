@@ -311,8 +311,6 @@ typedef struct {
 } sq_ema_fit_options;
 
 SQ_API void sq_ema_fit_defaults(sq_ema_fit_options *opt);
-/* The defaults; the fit has no config keys of its own yet (its input is a UFF file). */
-SQ_API void sq_ema_fit_config(sq_config *cfg, sq_ema_fit_options *opt);
 
 typedef struct {
     sq_ema_fit_method method;
@@ -376,8 +374,6 @@ typedef struct {
 } sq_ema_correlate_options;
 
 SQ_API void sq_ema_correlate_defaults(sq_ema_correlate_options *opt);
-/* The defaults; correlation has no config keys of its own yet. */
-SQ_API void sq_ema_correlate_config(sq_config *cfg, sq_ema_correlate_options *opt);
 
 typedef struct {
     size_t test, analysis; /* indices */

@@ -193,12 +193,7 @@ static sq_status dense_solve(sq_ctx *ctx, sq_cea_system *sys, double mu,
     }
     st = sq_cea_collect(ctx, n2, ar, ai, be, vr, n, 1.0, opt, out);
 done:
-    free(A);
-    free(B);
-    free(ar);
-    free(ai);
-    free(be);
-    free(vr);
+    SQ_FREE_ALL(A, B, ar, ai, be, vr);
     if (st != SQ_OK)
         sq_cea_step_free(out);
     return st;
@@ -294,15 +289,7 @@ sq_status sq_cea_full_solve(sq_ctx *ctx, sq_cea_system *sys, double mu,
     if (st == SQ_OK)
         st = sq_cea_step_finish(ctx, out, opt);
     teardown(&op);
-    free(resid);
-    free(V);
-    free(workd);
-    free(workl);
-    free(dr);
-    free(di);
-    free(Z);
-    free(workev);
-    free(select);
+    SQ_FREE_ALL(resid, V, workd, workl, dr, di, Z, workev, select);
     if (st != SQ_OK)
         sq_cea_step_free(out);
     return st;

@@ -10,19 +10,6 @@
 #include "squeal/sq_core.h"
 #include "squeal/sq_plot.h"
 
-static sq_status write_table(sq_ctx *ctx, const char *dir, const char *name,
-                             const char *const *header, size_t ncols, size_t nrows,
-                             const double *data, const char *comment)
-{
-    char *path = sq_path_join(ctx, dir, name);
-    if (!path)
-        return sq_error(ctx, SQ_ERR_NOMEM, "cea: out of memory");
-    sq_table t = {nrows, ncols, header, data};
-    sq_status st = sq_csv_write(ctx, path, &t, comment);
-    free(path);
-    return st;
-}
-
 static size_t total_modes(const sq_cea_result *r)
 {
     size_t rows = 0;
@@ -57,7 +44,7 @@ static sq_status write_merges(sq_ctx *ctx, const char *dir, const sq_cea_result 
             memcpy(d + row * NC, v, sizeof v);
         }
     }
-    sq_status st = write_table(ctx, dir, "cea_merge.csv", header, NC, rows, d,
+    sq_status st = sq_csv_write_in(ctx, dir, "cea_merge.csv", rows, NC, header, d,
                                "each onset of instability zoomed: the mode that turns unstable "
                                "(0: larger real part where either is unstable, else lower "
                                "frequency) and its partner; basis_mode_k: 1-based dominant "
@@ -90,7 +77,7 @@ sq_status sq_cea_write_tables(sq_ctx *ctx, const char *dir, const sq_cea_result 
             }
             memcpy(x, v, ncols * sizeof *x);
         }
-    sq_status st = write_table(ctx, dir, "cea_modes.csv", mode_header, ncols, rows, d,
+    sq_status st = sq_csv_write_in(ctx, dir, "cea_modes.csv", rows, ncols, mode_header, d,
                                "complex modes s = real + i 2 pi frequency per friction step; "
                                "damping_ratio = -real/|s|, effective_damping = -2 real/omega; "
                                "basis_mode_k: 1-based real mode, share_k its participation");
@@ -110,7 +97,7 @@ sq_status sq_cea_write_tables(sq_ctx *ctx, const char *dir, const sq_cea_result 
         d[3 * k + 1] = r->steps[k].instability_index;
         d[3 * k + 2] = (double)u;
     }
-    st = write_table(ctx, dir, "cea_steps.csv", step_header, 3, r->nsteps, d,
+    st = sq_csv_write_in(ctx, dir, "cea_steps.csv", r->nsteps, 3, step_header, d,
                      "instability index = sum of the positive real parts in the band");
     free(d);
     if (st != SQ_OK)
@@ -128,7 +115,7 @@ sq_status sq_cea_write_tables(sq_ctx *ctx, const char *dir, const sq_cea_result 
                            r->tracks[t].unstable_at_start};
             memcpy(d + 4 * nc++, v, sizeof v);
         }
-    st = write_table(ctx, dir, "cea_critical.csv", crit_header, 4, nc, d,
+    st = sq_csv_write_in(ctx, dir, "cea_critical.csv", nc, 4, crit_header, d,
                      "smallest friction coefficient at which each track becomes unstable");
     free(d);
     if (st == SQ_OK)
@@ -149,7 +136,7 @@ sq_status sq_cea_write_tables(sq_ctx *ctx, const char *dir, const sq_cea_result 
         for (size_t c = 3; c < nc6; c++)
             x[c] = r->basis_class[3 * i + c - 3];
     }
-    st = write_table(ctx, dir, "cea_basis.csv", basis_header, nc6, r->nbasis, d,
+    st = sq_csv_write_in(ctx, dir, "cea_basis.csv", r->nbasis, nc6, basis_header, d,
                      r->basis_class ? "real modes of the symmetric part of K with M (the "
                                       "reduction basis); the disc's family 0 out of plane, 1 "
                                       "in-plane radial, 2 in-plane tangential, 3 rigid; nodal "
@@ -212,13 +199,7 @@ static sq_status plot_one(sq_ctx *ctx, const char *path, const sq_cea_result *r,
                          which == 0 ? "frequency (Hz)" : "real part sigma (1/s)", 0, 0, 1000, 700};
     st = sq_plot_xy(ctx, path, &axes, series, ns);
 done:
-    free(x);
-    free(y);
-    free(ux);
-    free(uy);
-    free(start);
-    free(len);
-    free(series);
+    SQ_FREE_ALL(x, y, ux, uy, start, len, series);
     return st;
 }
 

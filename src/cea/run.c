@@ -35,12 +35,7 @@ void sq_cea_result_free(sq_cea_result *r)
         return;
     for (size_t k = 0; k < r->nsteps; k++)
         sq_cea_step_free(&r->steps[k]);
-    free(r->steps);
-    free(r->tracks);
-    free(r->basis);
-    free(r->basis_hz);
-    free(r->basis_residual);
-    free(r->basis_class);
+    SQ_FREE_ALL(r->steps, r->tracks, r->basis, r->basis_hz, r->basis_residual, r->basis_class);
     for (size_t m = 0; m < r->nmerges; m++)
         sq_cea_merge_free(&r->merges[m]);
     free(r->merges);

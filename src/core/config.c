@@ -86,14 +86,8 @@ void sq_config_free(sq_config *cfg)
     }
     for (size_t i = 0; i < cfg->nproblems; i++)
         free(cfg->problems[i]);
-    free(cfg->entries);
-    free(cfg->sections);
-    free(cfg->queries);
-    free(cfg->problems);
-    free(cfg->problem_lines);
-    free(cfg->path);
-    free(cfg->dir);
-    free(cfg);
+    SQ_FREE_ALL(cfg->entries, cfg->sections, cfg->queries, cfg->problems, cfg->problem_lines,
+                cfg->path, cfg->dir, cfg);
 }
 
 sq_config_section_rec *sq_config_find_section(const sq_config *cfg, const char *name)

@@ -3,6 +3,7 @@
 #ifndef SQ_CORE_SHARED_H
 #define SQ_CORE_SHARED_H
 
+#include <math.h>
 #include <stddef.h>
 
 #include "squeal/sq_core.h"
@@ -17,6 +18,19 @@ void sq_fftw_planner_unlock(void);
  * then return error codes, which every caller checks, instead of aborting.  Call before
  * using GSL; cheap after the first call. */
 void sq_gsl_errors_off(void);
+
+/* The largest |x[i]| of x[0 .. n) (0 for n = 0). */
+static inline double sq_max_abs(const double *x, size_t n)
+{
+    double m = 0;
+    for (size_t i = 0; i < n; i++)
+        m = fmax(m, fabs(x[i]));
+    return m;
+}
+
+/* Sign changes along v[0 .. n), skipping the values with |v| < tol (nodes, rounding): the
+ * number of nodal circles of a radial mode shape. */
+int sq_sign_changes(const double *v, size_t n, double tol);
 
 /* The one windowed spectrum of the library: the one-sided amplitude spectrum of the n
  * samples x[0], x[stride], ... (time step dt, s) minus `offset`, under a periodic Hann

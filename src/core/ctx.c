@@ -156,14 +156,23 @@ void *sq_calloc(sq_ctx *ctx, size_t count, size_t size)
     return p;
 }
 
+/* count x size in *n, checked for overflow and against the test countdown: 0 when the
+ * allocation must fail (the detail recorded in ctx). */
+static int block_size(sq_ctx *ctx, size_t count, size_t size, size_t *n)
+{
+    if (size && count > SIZE_MAX / size) {
+        sq_error(ctx, SQ_ERR_NOMEM, "out of memory: %zu x %zu bytes overflow", count, size);
+        return 0;
+    }
+    *n = count * size;
+    return !fail_now(ctx);
+}
+
 void *sq_malloc(sq_ctx *ctx, size_t count, size_t size)
 {
-    if (size && count > SIZE_MAX / size)
-        return sq_error(ctx, SQ_ERR_NOMEM, "out of memory: %zu x %zu bytes overflow", count,
-                        size), NULL;
-    if (fail_now(ctx))
+    size_t n;
+    if (!block_size(ctx, count, size, &n))
         return NULL;
-    size_t n = count * size;
     void *p = malloc(n ? n : 1);
     if (!p)
         sq_error(ctx, SQ_ERR_NOMEM, "out of memory allocating %zu x %zu bytes", count, size);
@@ -172,17 +181,20 @@ void *sq_malloc(sq_ctx *ctx, size_t count, size_t size)
 
 void *sq_realloc(sq_ctx *ctx, void *block, size_t count, size_t size)
 {
-    if (size && count > SIZE_MAX / size)
-        return sq_error(ctx, SQ_ERR_NOMEM, "out of memory: %zu x %zu bytes overflow", count,
-                        size), NULL;
-    if (fail_now(ctx))
+    size_t n;
+    if (!block_size(ctx, count, size, &n))
         return NULL;
-    size_t n = count * size;
     void *p = realloc(block, n ? n : 1);
     if (!p)
         sq_error(ctx, SQ_ERR_NOMEM, "out of memory growing a block to %zu x %zu bytes", count,
                  size);
     return p;
+}
+
+void sq_free_all(void *const *blocks, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        free(blocks[i]);
 }
 
 char *sq_strdup(sq_ctx *ctx, const char *s)

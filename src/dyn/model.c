@@ -37,16 +37,8 @@ void sq_dyn_model_free(sq_dyn_model *m)
         free(c->table_v);
         free(c->table_mu);
     }
-    free(m->dofs);
-    free(m->springs);
-    free(m->dampers);
-    free(m->forces);
-    free(m->frictions);
-    free(m->x0);
-    free(m->v0);
-    free(m->classify);
-    free(m->phase);
-    free(m);
+    SQ_FREE_ALL(m->dofs, m->springs, m->dampers, m->forces, m->frictions, m->x0, m->v0,
+                m->classify, m->phase, m);
 }
 
 static void *dup_array(sq_ctx *ctx, const void *src, size_t n, size_t size, int *fail)

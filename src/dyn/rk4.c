@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core_shared.h"
 #include "dyn_compile.h"
 
 /* One classical RK4 step (Hairer et al., Table 1.2) from y = [x, v] at t, with the first
@@ -86,13 +87,7 @@ static int all_slipping(const dyn_sys *S, const unsigned char *mode)
     return 1;
 }
 
-static int blown_up(const double *y, int ny)
-{
-    double big = 0;
-    for (int i = 0; i < ny; i++)
-        big = fmax(big, fabs(y[i]));
-    return !(big < DYN_BLOWUP);
-}
+static int blown_up(const double *y, int ny) { return !(sq_max_abs(y, (size_t)ny) < DYN_BLOWUP); }
 
 /* The state left DYN_BLOWUP after nt - 1 steps, at t: an error for a bare run, a recorded
  * run stops there (nt samples) and is classified divergent. */

@@ -23,26 +23,12 @@ void sq_dyn_simulate_defaults(sq_dyn_simulate_options *opt)
     *opt = (sq_dyn_simulate_options){.analyse = 1, .keep_history = 1, .spectrum = 1};
 }
 
-void sq_dyn_simulate_config(sq_config *cfg, sq_dyn_simulate_options *opt)
-{
-    (void)cfg;
-    sq_dyn_simulate_defaults(opt);
-}
-
 void sq_dyn_simulate_result_free(sq_dyn_simulate_result *r)
 {
     if (!r)
         return;
-    free(r->t);
-    free(r->x);
-    free(r->v);
-    free(r->normal);
-    free(r->mode);
-    free(r->events);
-    free(r->amplitude);
-    free(r->offset);
-    free(r->freq);
-    free(r->spectrum);
+    SQ_FREE_ALL(r->t, r->x, r->v, r->normal, r->mode, r->events, r->amplitude, r->offset, r->freq,
+                r->spectrum);
     memset(r, 0, sizeof *r);
 }
 

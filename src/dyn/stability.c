@@ -20,12 +20,6 @@ void sq_dyn_stability_defaults(sq_dyn_stability_options *opt)
     opt->max_iterations = 100;
 }
 
-void sq_dyn_stability_config(sq_config *cfg, sq_dyn_stability_options *opt)
-{
-    (void)cfg;
-    sq_dyn_stability_defaults(opt);
-}
-
 void sq_dyn_stability_result_free(sq_dyn_stability_result *r)
 {
     if (!r)

@@ -46,24 +46,12 @@ void sq_dyn_sweep_defaults(sq_dyn_sweep_options *opt)
     memset(opt, 0, sizeof *opt);
 }
 
-void sq_dyn_sweep_config(sq_config *cfg, sq_dyn_sweep_options *opt)
-{
-    (void)cfg;
-    sq_dyn_sweep_defaults(opt);
-}
-
 void sq_dyn_sweep_result_free(sq_dyn_sweep_result *r)
 {
     if (!r)
         return;
-    free(r->value0);
-    free(r->value1);
-    free(r->max_real);
-    free(r->frequency_hz);
-    free(r->stable);
-    free(r->classification);
-    free(r->amplitude);
-    free(r->period_s);
+    SQ_FREE_ALL(r->value0, r->value1, r->max_real, r->frequency_hz, r->stable, r->classification,
+                r->amplitude, r->period_s);
     memset(r, 0, sizeof *r);
 }
 

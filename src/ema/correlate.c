@@ -247,12 +247,6 @@ void sq_ema_correlate_defaults(sq_ema_correlate_options *opt)
     opt->in_plane = 0;
 }
 
-void sq_ema_correlate_config(sq_config *cfg, sq_ema_correlate_options *opt)
-{
-    (void)cfg;
-    sq_ema_correlate_defaults(opt);
-}
-
 static int any_in_plane(const sq_ema_mode_set *s)
 {
     for (size_t i = 0; i < s->n; i++)

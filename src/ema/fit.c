@@ -18,12 +18,6 @@ void sq_ema_fit_defaults(sq_ema_fit_options *opt)
     opt->nselect = 0;
 }
 
-void sq_ema_fit_config(sq_config *cfg, sq_ema_fit_options *opt)
-{
-    (void)cfg;
-    sq_ema_fit_defaults(opt);
-}
-
 void sq_ema_fit_result_free(sq_ema_fit_result *r)
 {
     if (!r)

@@ -65,18 +65,10 @@ static int flat_top(const double *x, size_t i0, size_t i1, double level, int cou
     return 0;
 }
 
-static double max_abs(const double *x, size_t n)
-{
-    double m = 0;
-    for (size_t i = 0; i < n; i++)
-        m = fmax(m, fabs(x[i]));
-    return m;
-}
-
 /* Trigger crossings more than double_hit_s apart (closer ones belong to the same impact). */
 static size_t find_hits(const sq_ema_hammer *rec, const sq_ema_frf_options *opt, size_t *hit)
 {
-    double thr = opt->trigger * max_abs(rec->force, rec->n);
+    double thr = opt->trigger * sq_max_abs(rec->force, rec->n);
     size_t gap = (size_t)(opt->double_hit_s / rec->dt), nh = 0;
     for (size_t i = 1; i < rec->n; i++)
         if (fabs(rec->force[i]) >= thr && fabs(rec->force[i - 1]) < thr &&
@@ -139,7 +131,7 @@ sq_status sq_ema_frf_run(sq_ctx *ctx, const sq_ema_hammer *rec, const sq_ema_frf
         if (!pf || !pr)
             st = sq_error(ctx, SQ_ERR_LIBRARY, "FFTW could not plan a transform of %zu points", N);
     }
-    double frange = max_abs(rec->force, n);
+    double frange = sq_max_abs(rec->force, n);
     out->nimpacts = nh;
     out->block = N;
     for (size_t h = 0; !st && h < nh; h++) {
@@ -173,7 +165,7 @@ sq_status sq_ema_frf_run(sq_ctx *ctx, const sq_ema_hammer *rec, const sq_ema_frf
                 imp->overload |= fabs(rec->force[i]) >= opt->force_range_n;
         for (size_t c = 0; c < nr; c++) {
             const double *y = rec->resp + c * n;
-            imp->overload |= flat_top(y, i0, i1, opt->overload * max_abs(y, n),
+            imp->overload |= flat_top(y, i0, i1, opt->overload * sq_max_abs(y, n),
                                       opt->overload_samples);
         }
         if (imp->double_hit || imp->overload) {

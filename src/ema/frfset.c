@@ -24,14 +24,8 @@ void sq_ema_frf_free(sq_ema_frf *frf)
 {
     if (!frf)
         return;
-    free(frf->freq);
-    free(frf->h);
-    free(frf->resp_node);
-    free(frf->resp_dir);
-    free(frf->ref_node);
-    free(frf->ref_dir);
-    free(frf->dof_node);
-    free(frf->dof_dir);
+    SQ_FREE_ALL(frf->freq, frf->h, frf->resp_node, frf->resp_dir, frf->ref_node, frf->ref_dir,
+                frf->dof_node, frf->dof_dir);
     memset(frf, 0, sizeof *frf);
 }
 

@@ -181,12 +181,7 @@ sq_status sq_ema_lsfd(sq_ctx *ctx, const sq_ema_frf *frf, const sq_ema_pole *pol
             md->shape[c] = ref != 0 ? md->residue[c] / ref : 0;
         sq_ema_mpc(md->shape, frf->nch, &md->mpc, &md->mpd_deg);
     }
-    free(A);
-    free(B);
-    free(A0);
-    free(cn);
-    free(lam);
-    free(g);
+    SQ_FREE_ALL(A, B, A0, cn, lam, g);
     if (st)
         sq_ema_modal_free(out);
     return st;

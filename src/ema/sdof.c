@@ -174,10 +174,6 @@ sq_status sq_ema_circle_fit(sq_ctx *ctx, const sq_ema_frf *frf, size_t ch, doubl
     }
     *out = (sq_ema_sdof){fm, zsum / nz, c + R * cexp(I * thn)};
 done:
-    free(A);
-    free(b);
-    free(th);
-    free(rate);
-    free(y);
+    SQ_FREE_ALL(A, b, th, rate, y);
     return st;
 }

@@ -9,16 +9,8 @@ void sq_fd_respond_result_free(sq_fd_respond_result *r)
 {
     if (!r)
         return;
-    free(r->time);
-    free(r->probe);
-    free(r->snap_time);
-    free(r->snap);
-    free(r->freq);
-    free(r->amplitude);
-    free(r->npeaks);
-    free(r->peak_hz);
-    free(r->peak_m);
-    free(r->static_w);
+    SQ_FREE_ALL(r->time, r->probe, r->snap_time, r->snap, r->freq, r->amplitude, r->npeaks,
+                r->peak_hz, r->peak_m, r->static_w);
     memset(r, 0, sizeof *r);
 }
 

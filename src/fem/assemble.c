@@ -298,12 +298,7 @@ sq_status sq_fem_assemble(sq_ctx *ctx, const sq_mesh *mesh, const sq_material *m
                           bad_elem + 1);
     }
 done:
-    free(n2e_p);
-    free(n2e);
-    free(adj_p);
-    free(adj);
-    free(mark);
-    free(order);
+    SQ_FREE_ALL(n2e_p, n2e, adj_p, adj, mark, order);
     if (st != SQ_OK)
         sq_fem_system_free(out);
     return st;

@@ -9,6 +9,7 @@
 
 #include <gsl/gsl_fft_real.h>
 
+#include "core_shared.h"
 #include "fem_impl.h"
 
 const char *const sq_fem_family_names[] = {"out_of_plane", "in_plane_radial",
@@ -116,17 +117,10 @@ sq_status sq_fem_classify_ctx(sq_ctx *ctx, const sq_mesh *m, const double *u,
             phase = atan2(im[ir], re[ir]);
         }
     }
-    int changes = 0, last = 0;
-    for (size_t ir = 0; ir < nr; ir++) {
-        double v = re[ir] * cos(phase) + im[ir] * sin(phase);
-        if (fabs(v) < 0.02 * amax) /* a node on a clamped edge, or rounding */
-            continue;
-        int sgn = v > 0 ? 1 : -1;
-        if (last && sgn != last)
-            changes++;
-        last = sgn;
-    }
-    mode->nodal_circles = changes;
+    for (size_t ir = 0; ir < nr; ir++) /* the harmonic's real shape along the radius */
+        re[ir] = re[ir] * cos(phase) + im[ir] * sin(phase);
+    /* below 2 % of the largest: a node on a clamped edge, or rounding */
+    mode->nodal_circles = sq_sign_changes(re, nr, 0.02 * amax);
 done:
     free(f);
     free(power);

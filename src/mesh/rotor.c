@@ -23,12 +23,7 @@ void sq_mesh_free(sq_mesh *m)
 {
     if (!m)
         return;
-    free(m->xyz);
-    free(m->conn);
-    free(m->fixed);
-    free(m->ring_node);
-    free(m->ring_r);
-    free(m->ring_z);
+    SQ_FREE_ALL(m->xyz, m->conn, m->fixed, m->ring_node, m->ring_r, m->ring_z);
     memset(m, 0, sizeof *m);
 }
 

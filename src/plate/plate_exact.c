@@ -170,17 +170,10 @@ static sq_status normalise_and_count(sq_ctx *ctx, sq_plate_mode *mode, const sq_
     double f = big != 0 ? 1 / big : 1;
     for (int i = 0; i < 4; i++)
         mode->coef[i] *= f;
-    int changes = 0, last = 0;
-    for (int i = 1; i < SQ_SHAPE_SAMPLES - 1; i++) {
-        double v = vals[i] * f;
-        if (fabs(v) < 1e-9)
-            continue;
-        int sgn = v > 0 ? 1 : -1;
-        if (last && sgn != last)
-            changes++;
-        last = sgn;
-    }
-    mode->nodal_circles = changes;
+    for (int i = 1; i < SQ_SHAPE_SAMPLES - 1; i++)
+        vals[i] *= f; /* unit maximum */
+    /* inside the edges: a clamped or simply supported edge is a node */
+    mode->nodal_circles = sq_sign_changes(vals + 1, SQ_SHAPE_SAMPLES - 2, 1e-9);
     free(vals);
     return SQ_OK;
 }

@@ -299,14 +299,7 @@ done:
     cholmod_free_dense(&X, cc);
     cholmod_free_dense(&Y, cc);
     cholmod_free_dense(&E, cc);
-    free(resid);
-    free(v);
-    free(workd);
-    free(workl);
-    free(d);
-    free(z);
-    free(select);
-    free(tmp);
+    SQ_FREE_ALL(resid, v, workd, workl, d, z, select, tmp);
     return st;
 }
 

@@ -114,11 +114,6 @@ sq_status sq_sparse_eigen_block_ordering(sq_ctx *ctx, const cholmod_sparse *A, c
     perm = NULL;
 done:
     cholmod_free_sparse(&G, cc);
-    free(blk);
-    free(first);
-    free(bperm);
-    free(cparent);
-    free(cmember);
-    free(perm);
+    SQ_FREE_ALL(blk, first, bperm, cparent, cmember, perm);
     return st;
 }

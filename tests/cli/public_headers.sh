@@ -22,8 +22,8 @@ for h in "${headers[@]}"; do
   third=$(grep -nE '#include <(cholmod|umfpack|SuiteSparse|fftw3|cjson|plplot|arpack|gsl|lapacke|cblas|omp|ini|cvode|sundials|nvector|sunmatrix|mpi)|\b(cholmod_|umfpack_|fftw_|cJSON|PLFLT|PLINT|gsl_|N_Vector|SUNContext|MPI_Comm)' "$h")
   [ -z "$third" ] || fail "$name names a third-party type or header: $third"
   checks=$((checks + 1))
-  # void * only as callback user data and in the allocation family
-  handles=$(grep -nE 'void \*' "$h" | grep -vE 'void \*user|void \*sq_(malloc|calloc|realloc)|void \*block')
+  # void * only as callback user data and in the allocation family (sq_free_all included)
+  handles=$(grep -nE 'void \*' "$h" | grep -vE 'void \*user|void \*sq_(malloc|calloc|realloc)|void \*block|void \*const')
   [ -z "$handles" ] || fail "$name has an untyped handle: $handles"
 done
 # Every symbol libsqueal.so exports is declared in a public header, and the library exports
