@@ -34,12 +34,13 @@ foreach(src ${SQ_CLI_TESTS})
     ENVIRONMENT "SQUEAL=$<TARGET_FILE:squeal_cli>;SQUEAL_MPI=${SQ_MPI_TOOL};SQ_SOURCE_DIR=${PROJECT_SOURCE_DIR};SQ_SHARED_DIR=${PROJECT_SOURCE_DIR}/../shared;SQ_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/cli-tmp/${name};OMP_NUM_THREADS=2;SQUEAL_CACHE_DIR=${SQ_TEST_MODEL_CACHE}")
 endforeach()
 
-# Failing-allocator tests (test_*_alloc) also run under valgrind, which fails on any leak.
+# Failing-allocator tests (test_*_alloc, test_*_write) also run under valgrind, which fails on
+# any leak.
 find_program(VALGRIND valgrind)
 if(VALGRIND)
   foreach(src ${SQ_UNIT_TESTS})
     get_filename_component(name ${src} NAME_WE)
-    if(name MATCHES "_alloc$")
+    if(name MATCHES "_(alloc|write)$")
       add_test(NAME memcheck_${name} COMMAND ${VALGRIND} --quiet --leak-check=full
         --errors-for-leak-kinds=definite,indirect --error-exitcode=1
         --suppressions=${CMAKE_CURRENT_SOURCE_DIR}/valgrind.supp $<TARGET_FILE:${name}>)
