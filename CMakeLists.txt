@@ -15,6 +15,24 @@ add_compile_definitions(_DEFAULT_SOURCE _POSIX_C_SOURCE=200809L)
 if(SQUEAL_WERROR)
   add_compile_options(-Werror)
 endif()
+# Sanitizers for the whole build and its tests, e.g. -DSQUEAL_SANITIZE=address,undefined
+# (docs/testing.md); the valgrind tests are then left out (the two do not mix).
+set(SQUEAL_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize=...), empty for none")
+# Fuzz targets with libFuzzer (clang only; tests/fuzz/, docs/testing.md): the library is then
+# instrumented for coverage, and ctest smoke-runs each target for SQUEAL_FUZZ_SECONDS.
+option(SQUEAL_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+set(SQUEAL_FUZZ_SECONDS 15 CACHE STRING "Seconds of each fuzz target's smoke run under ctest")
+if(SQUEAL_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SQUEAL_FUZZ needs clang (CC=clang cmake ...)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(SQUEAL_SANITIZE)
+  add_compile_options(-fsanitize=${SQUEAL_SANITIZE} -fno-omit-frame-pointer
+    -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${SQUEAL_SANITIZE})
+endif()
 
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)

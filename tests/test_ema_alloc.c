@@ -101,7 +101,7 @@ static sq_status run(sq_ctx *ctx, stage what)
         s = fit(ctx, SQ_EMA_FIT_CIRCLE, 0);
         break;
     case STAGE_MODES: {
-        sq_ema_mode_set a, t;
+        sq_ema_mode_set a, t = {0};
         s = sq_ema_modes_read(ctx, in.analysis, &a);
         sq_ema_mode_set_free(&a);
         if (s == SQ_OK)
