@@ -7,6 +7,9 @@
 
 #include "squeal/sq_ema.h"
 
+/* The most values one dataset 58 may declare (record 7); the file must hold them too. */
+#define UFF_MAX_VALUES 1000000000
+
 typedef struct {
     const char *path;
     char *buf;        /* whole file */
@@ -27,7 +30,13 @@ sq_status uff_fail(uff_scan *s, const char *fmt, ...) __attribute__((format(prin
 /* Parse up to max numbers from text (D exponents accepted, fields may touch); returns the
  * count, or -1 when something that is not a number is found. */
 int uff_numbers(const char *text, double *out, int max);
-/* Integer in columns [col, col + width) of line (blank: def); returns 0 when not integer. */
+/* The integer field `what` (e.g. "record 7: number of values") from the number v read in
+ * the current line: finite, integral and within [lo, hi]; otherwise SQ_ERR_INPUT
+ * "path:line: dataset N: <what> <v>: must be an integer in lo..hi".  Every integer the
+ * reader takes from a parsed number goes through here. */
+sq_status uff_int(uff_scan *s, double v, int lo, int hi, const char *what, int *out);
+/* Integer in columns [col, col + width) of line (blank: def); returns 0 when not an integer
+ * or outside int's range. */
 int uff_field_int(const char *line, size_t col, size_t width, int def, int *out);
 /* Copy columns [col, col + width) trimmed into dst (size width + 1). */
 void uff_field_str(const char *line, size_t col, size_t width, char *dst);

@@ -1,6 +1,7 @@
 /* uff_read.c: reader of Universal File Format datasets 58 and 58b (functions at a DOF),
  * after the SDRC/Siemens "Universal File Datasets Summary" record layouts. */
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -79,10 +80,17 @@ static sq_status read_axis(uff_scan *s, sq_uff_axis *ax, int record)
         if (uff_numbers(head, v, 4) != 4)
             return uff_fail(s, "record %d: expected 4 integers (data type, unit exponents)",
                             record);
-        ax->data_type = (int)v[0];
-        ax->length_exp = (int)v[1];
-        ax->force_exp = (int)v[2];
-        ax->temp_exp = (int)v[3];
+        static const char *const field[4] = {"data type", "length unit exponent",
+                                             "force unit exponent", "temperature unit exponent"};
+        int *dst[4] = {&ax->data_type, &ax->length_exp, &ax->force_exp, &ax->temp_exp};
+        for (int i = 0; i < 4; i++) {
+            char what[64];
+            snprintf(what, sizeof what, "record %d: %s", record, field[i]);
+            /* The ranges of the I10 and I5 fields. */
+            sq_status st = uff_int(s, v[i], i ? -9999 : 0, i ? 99999 : INT_MAX, what, dst[i]);
+            if (st)
+                return st;
+        }
     }
     uff_field_str(s->cur, 26, 20, ax->label);
     uff_field_str(s->cur, 47, 20, ax->units);
@@ -108,11 +116,22 @@ static sq_status read_record6(uff_scan *s, sq_uff_function *fn)
     }
     /* Free-format variant: ten whitespace-separated fields, names without blanks. */
     char name1[64], name2[64];
+    long lv[8];
     int v[8];
-    if (sscanf(l, "%d %d %d %d %63s %d %d %63s %d %d", &v[0], &v[1], &v[2], &v[3], name1, &v[4],
-               &v[5], name2, &v[6], &v[7]) != 10)
+    if (sscanf(l, "%ld %ld %ld %ld %63s %ld %ld %63s %ld %ld", &lv[0], &lv[1], &lv[2], &lv[3],
+               name1, &lv[4], &lv[5], name2, &lv[6], &lv[7]) != 10)
         return uff_fail(s, "record 6: expected function type, ids, response and reference "
                            "entity/node/direction");
+    static const char *const field[8] = {"function type", "function id", "version",
+                                         "load case", "response node", "response direction",
+                                         "reference node", "reference direction"};
+    for (int i = 0; i < 8; i++) {
+        char what[64];
+        snprintf(what, sizeof what, "record 6: %s", field[i]);
+        sq_status st = uff_int(s, (double)lv[i], INT_MIN, INT_MAX, what, &v[i]);
+        if (st)
+            return st;
+    }
     fn->func_type = v[0];
     fn->func_id = v[1];
     fn->version = v[2];
@@ -219,15 +238,20 @@ sq_status uff_read58(uff_scan *s, sq_uff_file *f, const char *header)
     if (k7 < 3)
         return uff_fail(s, "record 7: expected ordinate type, number of values, spacing, "
                            "minimum, increment, z value");
-    int otype = (int)r7[0], spacing = (int)r7[2];
+    int otype, spacing, count;
+    st = uff_int(s, r7[0], INT_MIN, INT_MAX, "record 7: ordinate data type", &otype);
+    if (!st)
+        st = uff_int(s, r7[2], INT_MIN, INT_MAX, "record 7: abscissa spacing", &spacing);
+    if (!st)
+        st = uff_int(s, r7[1], 1, UFF_MAX_VALUES, "record 7: number of values", &count);
+    if (st)
+        return st;
     if (otype != 2 && otype != 4 && otype != 5 && otype != 6)
         return uff_fail(s, "record 7: ordinate data type %d: accepted 2, 4 (real single/double),"
                            " 5, 6 (complex single/double)", otype);
     if (spacing != 0 && spacing != 1)
         return uff_fail(s, "record 7: abscissa spacing %d: accepted 0 (uneven) or 1 (even)",
                         spacing);
-    if (r7[1] < 1 || r7[1] > 1e9)
-        return uff_fail(s, "record 7: number of values %g must be >= 1", r7[1]);
     int rec7_line = s->line;
     fn.is_complex = otype >= 5;
     fn.is_double = otype == 4 || otype == 6;
@@ -235,7 +259,7 @@ sq_status uff_read58(uff_scan *s, sq_uff_file *f, const char *header)
     fn.x0 = r7[3];
     fn.dx = r7[4];
     fn.z_value = r7[5];
-    size_t n = (size_t)r7[1];
+    size_t n = (size_t)count;
     for (int a = 0; a < 4; a++)
         if ((st = read_axis(s, &fn.axis[a], 8 + a)))
             return st;
@@ -243,7 +267,24 @@ sq_status uff_read58(uff_scan *s, sq_uff_file *f, const char *header)
         sq_log(s->ctx, SQ_LOG_WARNING, "%s:%d: dataset 58b says %ld ASCII lines; read 11",
                s->path, s->line, nlines);
     int per = (fn.is_complex ? 2 : 1) + (fn.even ? 0 : 1);
-    double *v = sq_calloc(s->ctx, n * (size_t)per, sizeof *v);
+    /* The data must fit in what is left of the file before anything is allocated: binary
+     * values take their size, text values at least one byte each. */
+    size_t left = s->size - s->pos, numbers = n * (size_t)per;
+    int size = fn.is_double ? 8 : 4;
+    int xsize = size; /* some exports keep the uneven abscissa single in double files */
+    size_t need = numbers * (size_t)(binary ? size : 1);
+    if (binary && !fn.even && fn.is_double && (size_t)nbytes == n * (size_t)(4 + (per - 1) * 8))
+        xsize = 4, need = (size_t)nbytes;
+    if (binary && ((size_t)nbytes < need || need > left))
+        return uff_fail(s, "58b holds %s bytes (%ld declared, %zu left in the file), %zu values "
+                           "of %d bytes need %zu (fewer values than the header promises)",
+                        (size_t)nbytes < need ? "fewer" : "too few remaining", nbytes, left,
+                        numbers, size, need);
+    if (need > left)
+        return uff_fail(s, "record 7 (line %d) declares %zu values (%zu numbers), but only %zu "
+                           "bytes of the file are left (fewer values than the header promises)",
+                        rec7_line, n, numbers, left);
+    double *v = sq_calloc(s->ctx, numbers, sizeof *v);
     if (!v)
         return SQ_ERR_NOMEM;
     if ((st = sq_uff_function_alloc(s->ctx, &fn, n))) {
@@ -252,18 +293,6 @@ sq_status uff_read58(uff_scan *s, sq_uff_file *f, const char *header)
     }
     int data_line = s->line + 1;
     if (binary) {
-        int size = fn.is_double ? 8 : 4;
-        size_t need = n * (size_t)per * (size_t)size;
-        int xsize = size; /* some exports keep the uneven abscissa single in double files */
-        if (!fn.even && fn.is_double && (size_t)nbytes == n * (size_t)(4 + (per - 1) * 8))
-            xsize = 4, need = (size_t)nbytes;
-        if ((size_t)nbytes < need || s->pos + need > s->size) {
-            st = uff_fail(s, "58b holds %s bytes, %zu values of %d bytes need %zu (fewer values "
-                             "than the header promises)",
-                          (size_t)nbytes < need ? "fewer" : "too few remaining", n * (size_t)per,
-                          size, need);
-            goto fail;
-        }
         int swap = (byte_order == 1) != host_little_endian();
         const unsigned char *p = (const unsigned char *)s->buf + s->pos;
         for (size_t k = 0, j = 0; k < n; k++)
@@ -272,13 +301,13 @@ sq_status uff_read58(uff_scan *s, sq_uff_file *f, const char *header)
                 v[j++] = bin_value(p, sz, swap);
                 p += sz;
             }
-        s->pos += (size_t)nbytes;
+        s->pos += (size_t)nbytes < left ? (size_t)nbytes : left;
         /* The binary block ends where the next line starts (its own end of line or none). */
         if (s->pos < s->size && s->buf[s->pos] == '\r')
             s->pos++;
         if (s->pos < s->size && s->buf[s->pos] == '\n')
             s->pos++;
-    } else if ((st = uff_read_values(s, v, n * (size_t)per, "values"))) {
+    } else if ((st = uff_read_values(s, v, numbers, "values"))) {
         goto fail;
     }
     unpack(&fn, v);
@@ -309,6 +338,13 @@ fail:
     return st;
 }
 
+/* Label and coordinate system of a node record: I10 fields. */
+static sq_status node_ids(uff_scan *s, const double *v, sq_uff_node *node)
+{
+    sq_status st = uff_int(s, v[0], INT_MIN, INT_MAX, "node label", &node->label);
+    return st ? st : uff_int(s, v[1], INT_MIN, INT_MAX, "node coordinate system", &node->coord_sys);
+}
+
 /* Datasets 15 (4I10,1P3E13.5 per node) and 2411 (4I10 then 1P3D25.16). */
 sq_status uff_read_nodes(uff_scan *s, sq_uff_file *f, int dataset)
 {
@@ -322,18 +358,19 @@ sq_status uff_read_nodes(uff_scan *s, sq_uff_file *f, int dataset)
         if (k == 0)
             continue;
         sq_uff_node node = {0};
+        sq_status st;
         if (dataset == 15) {
             if (k != 7)
                 return uff_fail(s, "node record: expected label, 3 integers and x y z, got %d "
                                    "numbers", k);
-            node.label = (int)v[0];
-            node.coord_sys = (int)v[1];
+            if ((st = node_ids(s, v, &node)))
+                return st;
             memcpy(node.xyz, v + 4, sizeof node.xyz);
         } else {
             if (k != 4)
                 return uff_fail(s, "node record 1: expected 4 integers, got %d numbers", k);
-            node.label = (int)v[0];
-            node.coord_sys = (int)v[1];
+            if ((st = node_ids(s, v, &node)))
+                return st;
             if (!uff_next_line(s) || uff_is_delim(s->cur))
                 return uff_fail(s, "node %d: coordinates missing (truncated dataset)", node.label);
             if (uff_numbers(s->cur, node.xyz, 3) != 3)

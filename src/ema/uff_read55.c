@@ -1,5 +1,6 @@
 /* uff_read55.c: reader of UFF dataset 55 (data at nodes: normal and complex mode shapes),
  * after the SDRC "Universal File Datasets Summary" record layout. */
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,7 +17,14 @@ sq_status uff_read55(uff_scan *s, sq_uff_file *f)
     if (!uff_next_line(s) || uff_numbers(s->cur, r6, 6) != 6)
         return uff_fail(s, "record 6: expected model type, analysis type, data characteristic, "
                            "specific data type, data type, values per node");
-    int analysis = (int)r6[1], dtype = (int)r6[4], ndv = (int)r6[5];
+    int analysis, dtype, ndv;
+    sq_status st = uff_int(s, r6[1], INT_MIN, INT_MAX, "record 6: analysis type", &analysis);
+    if (!st)
+        st = uff_int(s, r6[4], INT_MIN, INT_MAX, "record 6: data type", &dtype);
+    if (!st)
+        st = uff_int(s, r6[5], INT_MIN, INT_MAX, "record 6: values per node", &ndv);
+    if (st)
+        return st;
     if (dtype != 2 && dtype != 4 && dtype != 5 && dtype != 6)
         return uff_fail(s, "record 6: data type %d: accepted 2, 4 (real) or 5, 6 (complex)",
                         dtype);
@@ -26,19 +34,24 @@ sq_status uff_read55(uff_scan *s, sq_uff_file *f)
     double r7[2];
     if (!uff_next_line(s) || uff_numbers(s->cur, r7, 2) < 2)
         return uff_fail(s, "record 7: expected the numbers of integer and real values");
-    int nint = (int)r7[0], nreal = (int)r7[1];
+    int nint, nreal;
+    st = uff_int(s, r7[0], INT_MIN, INT_MAX, "record 7: number of integer values", &nint);
+    if (!st)
+        st = uff_int(s, r7[1], INT_MIN, INT_MAX, "record 7: number of real values", &nreal);
+    if (st)
+        return st;
     if (nint < 0 || nint > 64 || nreal < 0 || nreal > 64)
         return uff_fail(s, "record 7: %d integer and %d real values: accepted 0..64", nint, nreal);
     /* The integers (load case, mode number, ...) follow on the same and next lines. */
     double ints[72];
     int have = uff_numbers(s->cur, ints, 72) - 2;
     if (have < nint) {
-        sq_status st = uff_read_values(s, ints + 2 + have, (size_t)(nint - have), "integers");
+        st = uff_read_values(s, ints + 2 + have, (size_t)(nint - have), "integers");
         if (st)
             return st;
     }
     double reals[64] = {0};
-    sq_status st = nreal ? uff_read_values(s, reals, (size_t)nreal, "real values") : SQ_OK;
+    st = nreal ? uff_read_values(s, reals, (size_t)nreal, "real values") : SQ_OK;
     if (st)
         return st;
     sq_uff_shape sh = {0};
@@ -66,7 +79,9 @@ sq_status uff_read55(uff_scan *s, sq_uff_file *f)
             st = uff_fail(s, "expected a node number line");
             break;
         }
-        if ((st = uff_read_values(s, vals, (size_t)per, "node values")))
+        int node;
+        if ((st = uff_int(s, nodev[0], INT_MIN, INT_MAX, "node number", &node)) ||
+            (st = uff_read_values(s, vals, (size_t)per, "node values")))
             break;
         if (sh.nnodes == cap) {
             cap = cap ? 2 * cap : 16;
@@ -80,7 +95,7 @@ sq_status uff_read55(uff_scan *s, sq_uff_file *f)
             }
             sh.value = gv;
         }
-        sh.nodes[sh.nnodes] = (int)nodev[0];
+        sh.nodes[sh.nnodes] = node;
         for (int c = 0; c < 3; c++)
             sh.value[sh.nnodes * 3 + (size_t)c] =
                 c < ndv ? (cplx ? vals[2 * c] + I * vals[2 * c + 1] : vals[c]) : 0;

@@ -2,6 +2,8 @@
  * Debian library reads UFF; tolerant of what real exports do (CRLF, D exponents, values
  * run together in fixed-width fields, short lines, tabs). */
 #include <ctype.h>
+#include <limits.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -57,6 +59,14 @@ sq_status uff_fail(uff_scan *s, const char *fmt, ...)
     return sq_error(s->ctx, SQ_ERR_INPUT, "%s:%d: %s", s->path, s->line, msg);
 }
 
+sq_status uff_int(uff_scan *s, double v, int lo, int hi, const char *what, int *out)
+{
+    if (!isfinite(v) || v != floor(v) || v < lo || v > hi)
+        return uff_fail(s, "%s %g: must be an integer in %d..%d", what, v, lo, hi);
+    *out = (int)v;
+    return SQ_OK;
+}
+
 int uff_numbers(const char *text, double *out, int max)
 {
     char tmp[1024];
@@ -103,7 +113,7 @@ int uff_field_int(const char *line, size_t col, size_t width, int def, int *out)
     long v = strtol(p, &end, 10);
     while (*end == ' ')
         end++;
-    if (*end != '\0')
+    if (*end != '\0' || v < INT_MIN || v > INT_MAX)
         return 0;
     *out = (int)v;
     return 1;
