@@ -32,10 +32,14 @@ typedef enum {
 SQ_API sq_status sq_sparse_from_triplets(sq_ctx *ctx, size_t nrow, size_t ncol, size_t nnz,
                                   const int *row, const int *col, const double *x,
                                   sq_sparse_storage storage, sq_sparse **out);
-/* A real Matrix Market (coordinate or array) matrix from `path`, as stored there
- * (a symmetric file keeps one triangle).  `what` names the matrix in messages ("mass
- * matrix"; NULL: "matrix").  SQ_ERR_IO (cannot open), SQ_ERR_INPUT (not Matrix Market,
- * pattern or complex), SQ_ERR_NOMEM. */
+/* A real Matrix Market (coordinate) matrix from `path`, as stored there (a symmetric
+ * file keeps one triangle).  `what` names the matrix in messages ("mass matrix"; NULL:
+ * "matrix").  Checked before the matrix is allocated: the file starts with the
+ * "%%MatrixMarket matrix coordinate" header, declares at most 10^7 rows and 10^7 columns (square
+ * when stored symmetric), has room for the entries its size line declares (at least 6
+ * bytes each) and holds exactly those entries, each inside the matrix.  SQ_ERR_IO (cannot
+ * open), SQ_ERR_INPUT (not Matrix Market, the array format, any of those checks, pattern or complex),
+ * SQ_ERR_NOMEM. */
 SQ_API sq_status sq_sparse_read(sq_ctx *ctx, const char *path, const char *what, sq_sparse **out);
 SQ_API void sq_sparse_free(sq_sparse *A);
 

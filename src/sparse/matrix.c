@@ -1,10 +1,13 @@
 /* matrix.c: sq_sparse, a real CHOLMOD compressed-column matrix behind an opaque handle:
  * built from triplets (cholmod_triplet_to_sparse, duplicates summed) or read from Matrix
  * Market (cholmod_read_sparse), its size, y = A x (cholmod_sdmult) and free. */
+#include <ctype.h>
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
 
 #include "sparse_shared.h"
 
@@ -77,6 +80,111 @@ sq_status sq_sparse_from_triplets(sq_ctx *ctx, size_t nrow, size_t ncol, size_t 
     return SQ_OK;
 }
 
+/* The most rows or columns a Matrix Market file may declare (documented in sq_sparse.h). */
+#define MM_MAX_DIM 10000000LL
+
+/* The next non-negative integer of *p (at most 10^18), moving *p past it; -1 when none. */
+static long long mm_count(char **p)
+{
+    while (isspace((unsigned char)**p))
+        (*p)++;
+    if (!isdigit((unsigned char)**p))
+        return -1;
+    errno = 0;
+    long long v = strtoll(*p, p, 10);
+    return errno || v > 1000000000000000000LL ? -1 : v;
+}
+
+/* Whether line is blank or a comment. */
+static int mm_skip(const char *line)
+{
+    while (isspace((unsigned char)*line))
+        line++;
+    return *line == '\0' || *line == '%';
+}
+
+/* Read the header and the size line of the Matrix Market file f and check them, and that
+ * the rest holds exactly the entries declared, each inside the matrix, before CHOLMOD
+ * reads it (CHOLMOD allocates what the size line says, and leaks on a truncated file).
+ * f is rewound on success. */
+static sq_status mm_check(sq_ctx *ctx, FILE *f, const char *path, const char *what)
+{
+    char *line = NULL;
+    size_t cap = 0;
+    int lineno = 1;
+    sq_status st = SQ_OK;
+    char obj[32] = "", fmt[32] = "", field[32] = "", sym[32] = "";
+    if (getline(&line, &cap, f) < 0 || strncasecmp(line, "%%MatrixMarket", 14) != 0 ||
+        sscanf(line + 14, "%31s %31s %31s %31s", obj, fmt, field, sym) != 4 ||
+        strcasecmp(obj, "matrix") != 0 || strcasecmp(fmt, "coordinate") != 0) {
+        st = sq_error(ctx, SQ_ERR_INPUT,
+                      "%s:1: the %s has no Matrix Market header of a sparse matrix "
+                      "(\"%%%%MatrixMarket matrix coordinate real|integer "
+                      "general|symmetric|skew-symmetric\")", path, what);
+        goto done;
+    }
+    if (strcasecmp(field, "real") != 0 && strcasecmp(field, "integer") != 0) {
+        st = sq_error(ctx, SQ_ERR_INPUT, "%s: the %s must be real (not pattern or complex)",
+                      path, what);
+        goto done;
+    }
+    int general = strcasecmp(sym, "general") == 0;
+    ssize_t len;
+    while ((len = getline(&line, &cap, f)) >= 0 && (lineno++, mm_skip(line))) {
+    }
+    char *p = line;
+    long long rows = len < 0 ? -1 : mm_count(&p), cols = rows < 0 ? -1 : mm_count(&p);
+    long long entries = cols < 0 ? -1 : mm_count(&p);
+    if (entries < 0) {
+        st = sq_error(ctx, SQ_ERR_INPUT, "%s:%d: the %s's size line must hold the numbers of "
+                      "rows, columns and entries", path, lineno, what);
+        goto done;
+    }
+    if (rows > MM_MAX_DIM || cols > MM_MAX_DIM || (!general && rows != cols)) {
+        st = sq_error(ctx, SQ_ERR_INPUT, "%s:%d: the %s is declared %lld x %lld: accepted at most "
+                      "%lld x %lld%s", path, lineno, what, rows, cols, MM_MAX_DIM, MM_MAX_DIM,
+                      general ? "" : ", and square as it is stored symmetric");
+        goto done;
+    }
+    /* Each entry takes at least "i j x" and an end of line (but the last). */
+    struct stat sb;
+    long here = ftell(f);
+    long long left = fstat(fileno(f), &sb) == 0 && here >= 0 ? (long long)sb.st_size - here : 0;
+    if (entries > rows * cols || (entries > 0 && entries * 6 - 1 > left)) {
+        st = sq_error(ctx, SQ_ERR_INPUT, "%s:%d: the %s is declared %lld x %lld with %lld "
+                      "entries, %s; the file holds %lld bytes after its size line", path,
+                      lineno, what, rows, cols, entries,
+                      entries > rows * cols ? "more than it has places"
+                                            : "which need at least 6 bytes each", left);
+        goto done;
+    }
+    long long found = 0;
+    while ((len = getline(&line, &cap, f)) >= 0) {
+        lineno++;
+        if (mm_skip(line))
+            continue;
+        p = line;
+        long long i = mm_count(&p), j = i < 0 ? -1 : mm_count(&p);
+        if (++found > entries || i < 1 || i > rows || j < 1 || j > cols) {
+            st = sq_error(ctx, SQ_ERR_INPUT, "%s:%d: the %s's entry %lld %s", path, lineno, what,
+                          found, found > entries ? "is one more than the size line declares"
+                                                 : "lies outside the matrix (rows and columns "
+                                                   "count from 1)");
+            goto done;
+        }
+    }
+    if (!feof(f))
+        st = sq_error(ctx, SQ_ERR_NOMEM, "%s: out of memory reading the %s", path, what);
+    else if (found != entries)
+        st = sq_error(ctx, SQ_ERR_INPUT, "%s: the %s declares %lld entries but holds %lld "
+                      "(truncated file)", path, what, entries, found);
+    else
+        rewind(f);
+done:
+    free(line);
+    return st;
+}
+
 sq_status sq_sparse_read(sq_ctx *ctx, const char *path, const char *what, sq_sparse **out)
 {
     *out = NULL;
@@ -85,11 +193,15 @@ sq_status sq_sparse_read(sq_ctx *ctx, const char *path, const char *what, sq_spa
     FILE *f = fopen(path, "r");
     if (!f)
         return sq_error(ctx, SQ_ERR_IO, "%s: cannot open %s: %s", path, what, strerror(errno));
+    sq_status st = mm_check(ctx, f, path, what);
+    if (st != SQ_OK) {
+        fclose(f);
+        return st;
+    }
     cholmod_common cc;
     sq_sparse_common_start(&cc);
     cholmod_sparse *A = cholmod_read_sparse(f, &cc);
     fclose(f);
-    sq_status st = SQ_OK;
     if (!A)
         st = sq_error(ctx, SQ_ERR_INPUT,
                       "%s: not a readable Matrix Market sparse matrix (%s; CHOLMOD status %d)",

@@ -65,6 +65,20 @@ mass = M.mtx
 stiffness = K.mtx
 [cea]
 mu_count = 1" "mu_count"
+# Hostile Matrix Market files, refused before CHOLMOD reads them: 10^9 rows in three
+# lines, a 71-byte headerless file claiming 777,777,711 columns, a truncated file.
+printf '%%%%MatrixMarket matrix coordinate real general\n1000000000 1000000000 1\n1 1 1\n' > "$SQ_TEST_TMP/Kbig.mtx"
+bad huge "[matrices]
+mass = M.mtx
+stiffness = Kbig.mtx" "Kbig.mtx:2: the stiffness matrix is declared 1000000000 x 1000000000: accepted at most 10000000 x 10000000"
+printf '777777711 777777711 3\n1 1 1.00000000000000000\n2 2 1.000000000000000000\n' > "$SQ_TEST_TMP/Knohead.mtx"
+bad headerless "[matrices]
+mass = M.mtx
+stiffness = Knohead.mtx" "Knohead.mtx:1: the stiffness matrix has no Matrix Market header"
+printf '%%%%MatrixMarket matrix coordinate real general\n2 2 3\n1 1 1.000000000000\n2 2 1.000000000000\n' > "$SQ_TEST_TMP/Kcut.mtx"
+bad truncated "[matrices]
+mass = M.mtx
+stiffness = Kcut.mtx" "Kcut.mtx: the stiffness matrix declares 3 entries but holds 2 (truncated file)"
 run cea "$TWO" --mu 0:1:1 --out "$SQ_TEST_TMP/bad-mu"
 expect_rc 2 "--mu COUNT < 2"
 expect_err "COUNT must be >= 2" "--mu COUNT < 2"
