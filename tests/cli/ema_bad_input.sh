@@ -1,7 +1,8 @@
 #!/bin/bash
 # ema_bad_input.sh: bad test data is refused with exit 2, a message naming file and line, and
 # nothing written: truncated UFF dataset, fewer values than promised, non-monotonic abscissa,
-# a count that is not an integer or more than the file can hold, hammer CSV without force_n, a model order above what the band supports.
+# a count that is not an integer or more than the file can hold, hammer CSV without force_n,
+# a model order above what the band supports.
 set -u
 T="$SQ_TEST_TMP"; rm -rf "$T"; mkdir -p "$T"
 fail=0
