@@ -1,6 +1,7 @@
 /* io.c: output files that appear whole or not at all (temporary name + rename),
  * directories, and CSV tables of numbers. */
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -64,20 +65,50 @@ sq_status sq_output_path(sq_ctx *ctx, const char *dir, const char *name, char **
     return s;
 }
 
+/* A name for the temporary file beside path that no one else can predict: path ".tmp"
+ * and TMP_RANDOM letters from the kernel's random source, so that another user who can
+ * write the directory cannot plant a link there in advance. */
+#define TMP_RANDOM 12
+
+static int random_suffix(char *dst)
+{
+    static const char alphabet[] =
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
+    unsigned char bytes[TMP_RANDOM];
+    if (getentropy(bytes, sizeof bytes) != 0)
+        return -1;
+    for (size_t i = 0; i < TMP_RANDOM; i++)
+        dst[i] = alphabet[bytes[i] % (sizeof alphabet - 1)];
+    dst[TMP_RANDOM] = '\0';
+    return 0;
+}
+
+/* The temporary file is created here, never opened if it exists (O_EXCL) and never through
+ * a symbolic link (O_NOFOLLOW), with the mode a new file gets (0666 less the umask). */
 sq_status sq_output_open(sq_ctx *ctx, const char *path, sq_output *out)
 {
     memset(out, 0, sizeof *out);
     out->path = sq_strdup(ctx, path);
-    size_t n = strlen(path) + 32;
+    size_t n = strlen(path) + sizeof ".tmp" + TMP_RANDOM;
     out->tmp_path = out->path ? sq_malloc(ctx, n, 1) : NULL;
     if (!out->tmp_path) {
         sq_output_abort(out);
         return SQ_ERR_NOMEM;
     }
-    snprintf(out->tmp_path, n, "%s.tmp%ld", path, (long)getpid());
-    out->fp = fopen(out->tmp_path, "w");
+    char *suffix = out->tmp_path + snprintf(out->tmp_path, n, "%s.tmp", path);
+    int fd = -1;
+    errno = EEXIST;
+    for (int tries = 0; fd < 0 && errno == EEXIST && tries < 100; tries++) {
+        if (random_suffix(suffix) != 0)
+            break;
+        fd = open(out->tmp_path, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    }
+    if (fd >= 0 && !(out->fp = fdopen(fd, "w")))
+        close(fd);
     if (!out->fp) {
         sq_status s = sq_error(ctx, SQ_ERR_IO, "%s: cannot write: %s", path, strerror(errno));
+        if (fd < 0) /* nothing of ours to remove */
+            *out->tmp_path = '\0';
         sq_output_abort(out);
         return s;
     }
@@ -106,7 +137,7 @@ void sq_output_abort(sq_output *out)
         return;
     if (out->fp)
         fclose(out->fp);
-    if (out->tmp_path)
+    if (out->tmp_path && *out->tmp_path)
         remove(out->tmp_path);
     free(out->path);
     free(out->tmp_path);
