@@ -37,6 +37,7 @@ struct sq_cli {
     const char *out_dir;       /* --out DIR, or NULL */
     int svg;                   /* --svg: plots as SVG besides PNG */
     int threads;               /* --threads N (0 = default) */
+    int progress_bar;          /* draw the progress bar (stderr is a terminal, no --quiet) */
     int nsets;
     char **sets;               /* --set section.key=value, in order */
     int nopts;
@@ -66,6 +67,14 @@ int sq_cli_finish_config(sq_cli *cli);
 /* Print "squeal CMD: error: <status text>" and the context's detail on stderr, and return
  * the status's exit code (0 for SQ_OK, without printing). */
 int sq_cli_fail(sq_cli *cli, sq_status status);
+/* SIGINT and SIGTERM (unless started ignored) only record that the run is to stop, once:
+ * a second one stops the process. */
+void sq_cli_catch_signals(void);
+/* The signal that asked the run to stop, or 0. */
+int sq_cli_interrupted(void);
+/* Say on stderr that the run was interrupted; returns the exit code, 128 + the signal
+ * (130 for SIGINT, 143 for SIGTERM). */
+int sq_cli_interrupt_exit(sq_cli *cli);
 /* Print a usage error and return 2. */
 int sq_cli_usage_error(sq_cli *cli, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 

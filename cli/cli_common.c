@@ -2,6 +2,7 @@
  * messages and exit codes, output paths and JSON printing. */
 #include <errno.h>
 #include <math.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -68,10 +69,44 @@ int sq_cli_opt_real(sq_cli *cli, const char *name, double lo, double hi, double 
     return 1;
 }
 
+/* The signal (SIGINT, SIGTERM) that asked the run to stop, or 0.  The handler only sets it;
+ * the progress callback turns it into the analysis' cancellation, so that every output
+ * file is committed or removed by the library as usual (no signal handling there). */
+static volatile sig_atomic_t interrupted;
+
+static void on_signal(int sig) { interrupted = sig; }
+
+void sq_cli_catch_signals(void)
+{
+    const int sigs[] = {SIGINT, SIGTERM};
+    for (size_t i = 0; i < sizeof sigs / sizeof *sigs; i++) {
+        struct sigaction sa, old;
+        if (sigaction(sigs[i], NULL, &old) != 0 || old.sa_handler == SIG_IGN)
+            continue; /* started ignoring it (a background job of a script): keep that */
+        memset(&sa, 0, sizeof sa);
+        sa.sa_handler = on_signal;
+        sigemptyset(&sa.sa_mask);
+        sa.sa_flags = SA_RESETHAND; /* a second one stops the process at once */
+        sigaction(sigs[i], &sa, NULL);
+    }
+}
+
+int sq_cli_interrupted(void) { return interrupted; }
+
+int sq_cli_interrupt_exit(sq_cli *cli)
+{
+    int sig = interrupted;
+    fprintf(stderr, "squeal %s: interrupted by %s: the run did not finish, its output files "
+                    "may be missing\n", cli->command->name, sig == SIGINT ? "SIGINT" : "SIGTERM");
+    return 128 + sig;
+}
+
 int sq_cli_fail(sq_cli *cli, sq_status status)
 {
     if (status == SQ_OK)
         return 0;
+    if (interrupted)
+        return 128 + interrupted; /* the dispatcher says so (sq_cli_interrupt_exit) */
     const char *detail = sq_ctx_last_error(cli->ctx);
     fprintf(stderr, "squeal %s: error: %s%s%s\n", cli->command->name, sq_strerror(status),
             *detail ? "\n" : "", detail);

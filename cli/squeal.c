@@ -1,5 +1,6 @@
 /* squeal.c: the command-line tool: finds the subcommand, parses the options every command
  * shares (--set, --json, --out, --quiet, --svg, --threads, --help), and runs it. */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -123,10 +124,15 @@ static int parse(sq_cli *cli, int argc, char **argv)
     return 0;
 }
 
-/* Progress bar on stderr, drawn only for a terminal. */
-static sq_status draw_progress(double fraction, const char *stage, void *user)
+/* The progress callback: cancels the analysis once a signal asked the run to stop, and
+ * draws the bar on stderr for a terminal. */
+static sq_status on_progress(double fraction, const char *stage, void *user)
 {
-    (void)user;
+    sq_cli *cli = user;
+    if (sq_cli_interrupted())
+        return sq_error(cli->ctx, SQ_ERR_INTERNAL, "interrupted");
+    if (!cli->progress_bar)
+        return SQ_OK;
     int width = 40, filled = (int)(fraction * width + 0.5);
     fprintf(stderr, "\r%-24.24s [", stage ? stage : "");
     for (int i = 0; i < width; i++)
@@ -190,9 +196,12 @@ static int run_command(int argc, char **argv)
     sq_ctx_set_threads(cli.ctx, cli.threads);
     sq_ctx_set_svg_copies(cli.ctx, cli.svg);
     sq_ctx_set_log(cli.ctx, print_log, &cli);
-    if (!cli.quiet && isatty(STDERR_FILENO))
-        sq_ctx_set_progress(cli.ctx, draw_progress, &cli);
+    cli.progress_bar = !cli.quiet && isatty(STDERR_FILENO);
+    sq_ctx_set_progress(cli.ctx, on_progress, &cli);
+    sq_cli_catch_signals();
     code = c->run(&cli);
+    if (sq_cli_interrupted())
+        code = sq_cli_interrupt_exit(&cli);
 done:
     sq_config_free(cli.cfg);
     sq_ctx_free(cli.ctx);
@@ -216,6 +225,13 @@ int main(int argc, char **argv)
             code = 1;
         else
             code = run_command(argc, argv);
+    }
+    /* what went to stdout (a table, --json) must have reached it: a full disc or a closed
+     * pipe is an error, not a success */
+    if (fflush(stdout) != 0 || ferror(stdout) || fclose(stdout) != 0) {
+        fprintf(stderr, "squeal: error writing the standard output: %s\n", strerror(errno));
+        if (code == 0)
+            code = 2;
     }
     sq_cli_mpi_finalize();
     return code;
