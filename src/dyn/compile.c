@@ -1,6 +1,8 @@
 /* compile.c: build the generated source of compile_emit.c with the system C compiler into a
  * per-user cache of shared objects (named by a hash of the source: the structure, not the
- * values, so a sweep reuses one build) and load it (POSIX posix_spawn, dlopen).  Loaded
+ * values, so a sweep reuses one build) and load it (POSIX posix_spawn, dlopen).  What is
+ * loaded is checked first, on open descriptors: the cache and its parents closed to other
+ * users, the object the user's own, no links, dlopen through the checked descriptor.  Loaded
  * kernels are kept for the life of the process, shared by all contexts and threads. */
 #include <dlfcn.h>
 #include <errno.h>
@@ -47,31 +49,81 @@ static uint64_t fnv1a(const char *s, size_t n, uint64_t h)
     return h;
 }
 
-/* mkdir -p with mode 0700, then require the directory to be the user's own and closed to
- * others (a shared-writable cache would let another user plant code). */
-static int private_dir(const char *path)
+/* Whether a directory met on the way to the cache lets no one else change what is below
+ * it: owned by root or the user, writable by no one else unless sticky (as /tmp). */
+static const char *bad_parent(int fd, int *sticky)
 {
-    char buf[4096];
-    if (snprintf(buf, sizeof buf, "%s", path) >= (int)sizeof buf)
-        return -1;
-    for (char *s = buf + 1; *s; s++)
-        if (*s == '/') {
-            *s = '\0';
-            if (mkdir(buf, 0700) != 0 && errno != EEXIST)
-                return -1;
-            *s = '/';
-        }
-    if (mkdir(buf, 0700) != 0 && errno != EEXIST)
-        return -1;
     struct stat st;
-    if (stat(buf, &st) != 0 || !S_ISDIR(st.st_mode) || st.st_uid != geteuid() ||
-        (st.st_mode & 022))
-        return -1;
-    return 0;
+    if (fstat(fd, &st) != 0)
+        return "a parent directory cannot be examined";
+    if (st.st_uid != 0 && st.st_uid != geteuid())
+        return "a parent directory belongs to another user";
+    if ((st.st_mode & 022) && !(st.st_mode & S_ISVTX))
+        return "a parent directory is writable by others";
+    *sticky = (st.st_mode & 022) != 0;
+    return NULL;
 }
 
-/* The cache directory: SQUEAL_CACHE_DIR, else $XDG_CACHE_HOME/squeal, else ~/.cache/squeal. */
-static int cache_dir(char *buf, size_t size)
+/* mkdir -p with mode 0700, component by component through descriptors: each parent passes
+ * bad_parent, a component below a sticky shared directory (and the last one) is opened
+ * without following a link and must be the user's (or root's), and the cache itself is the
+ * user's own and closed to others' writes.  The checks are made on the open descriptors, so
+ * the directory checked is the one used.  A descriptor, or -1 with *why set. */
+static int open_private_dir(const char *path, const char **why)
+{
+    char buf[4096];
+    *why = "its name is too long";
+    if (snprintf(buf, sizeof buf, "%s", path) >= (int)sizeof buf)
+        return -1;
+    *why = "it cannot be opened";
+    int fd = open(buf[0] == '/' ? "/" : ".", O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    for (char *c = buf; fd >= 0 && *c;) {
+        while (*c == '/')
+            c++;
+        char *end = c + strcspn(c, "/");
+        int last = end[strspn(end, "/")] == '\0', sticky = 0;
+        if (!*c)
+            break;
+        *end = '\0';
+        const char *bad = bad_parent(fd, &sticky);
+        if (bad) {
+            *why = bad;
+            close(fd);
+            return -1;
+        }
+        if (mkdirat(fd, c, 0700) != 0 && errno != EEXIST)
+            *why = "it cannot be created";
+        int next = openat(fd, c, O_RDONLY | O_DIRECTORY | O_CLOEXEC |
+                                     (last || sticky ? O_NOFOLLOW : 0));
+        int open_errno = errno;
+        close(fd);
+        fd = next;
+        struct stat st;
+        if (fd >= 0 && sticky &&
+            (fstat(fd, &st) != 0 || (st.st_uid != 0 && st.st_uid != geteuid()))) {
+            *why = "a directory below a shared one belongs to another user";
+            close(fd);
+            return -1;
+        }
+        if (fd < 0 && (open_errno == ELOOP || open_errno == ENOTDIR))
+            *why = "it is a symbolic link or not a directory";
+        c = last ? end : end + 1;
+        if (last)
+            break;
+    }
+    struct stat st;
+    if (fd >= 0 && (fstat(fd, &st) != 0 || !S_ISDIR(st.st_mode) || st.st_uid != geteuid() ||
+                    (st.st_mode & 022))) {
+        *why = "it is not the user's own or others can write it";
+        close(fd);
+        return -1;
+    }
+    return fd;
+}
+
+/* The cache directory: SQUEAL_CACHE_DIR, else $XDG_CACHE_HOME/squeal, else ~/.cache/squeal;
+ * its name in buf and an open descriptor of it (open_private_dir), or -1 with *why set. */
+static int cache_dir(char *buf, size_t size, const char **why)
 {
     const char *d = getenv("SQUEAL_CACHE_DIR"), *x = getenv("XDG_CACHE_HOME"),
                *h = getenv("HOME");
@@ -79,9 +131,10 @@ static int cache_dir(char *buf, size_t size)
             : x && *x ? snprintf(buf, size, "%s/squeal", x)
             : h && *h ? snprintf(buf, size, "%s/.cache/squeal", h)
                       : -1;
+    *why = k < 0 ? "none is named" : "its name is too long";
     if (k < 0 || (size_t)k >= size)
         return -1;
-    return private_dir(buf);
+    return open_private_dir(buf, why);
 }
 
 /* Run cc -O3 -shared on src into out, its output discarded (the library never prints).
@@ -109,26 +162,72 @@ static int run_compiler(const char *cc, const char *src, const char *out)
     return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : 1;
 }
 
-static int write_file(const char *path, const char *text, size_t len)
+/* Write a new file name in the directory dirfd (never an existing one, never a link). */
+static int write_file_at(int dirfd, const char *name, const char *text, size_t len)
 {
-    FILE *f = fopen(path, "w");
-    if (!f)
+    int fd = openat(dirfd, name, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
+    if (fd < 0)
         return -1;
+    FILE *f = fdopen(fd, "w");
+    if (!f) {
+        close(fd);
+        return -1;
+    }
     int ok = fwrite(text, 1, len, f) == len;
     ok &= fclose(f) == 0;
     return ok ? 0 : -1;
 }
 
-static dyn_slip_fn load(const char *so)
+/* Open the regular file name of dirfd without following a link and check, on the
+ * descriptor, that it is the user's own and writable by no one else (make_private: made so,
+ * mode 0700, whatever the umask gave a fresh build): a descriptor, -1 with *why set when it
+ * must not be loaded, or -2 when there is no such file. */
+static int open_own_file(int dirfd, const char *name, int make_private, const char **why)
 {
-    void *lib = dlopen(so, RTLD_NOW | RTLD_LOCAL);
-    if (!lib)
+    int fd = openat(dirfd, name, O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+    if (fd < 0) {
+        *why = errno == ELOOP ? "it is a symbolic link" : "it cannot be opened";
+        return errno == ENOENT ? -2 : -1;
+    }
+    struct stat st;
+    *why = fstat(fd, &st) != 0                           ? "it cannot be examined"
+           : !S_ISREG(st.st_mode)                        ? "it is not a regular file"
+           : st.st_uid != geteuid()                      ? "it belongs to another user"
+           : make_private && fchmod(fd, 0700) != 0       ? "its mode cannot be set"
+           : !make_private && (st.st_mode & 022) != 0    ? "others can write it"
+                                                         : NULL;
+    if (*why) {
+        close(fd);
+        return -1;
+    }
+    return fd;
+}
+
+/* dlopen the shared object name of dirfd through the descriptor that was checked
+ * (open_own_file), so that the file checked is the file loaded: the kernel, or NULL with
+ * *state 1 (no such file), -1 (refused: *why says why) or 0 (it does not load). */
+static dyn_slip_fn load(int dirfd, const char *name, int *state, const char **why)
+{
+    int fd = open_own_file(dirfd, name, 0, why);
+    *state = fd == -2 ? 1 : -1;
+    if (fd < 0)
         return NULL;
-    dyn_slip_fn fn;
-    void *sym = dlsym(lib, DYN_COMPILE_SYMBOL);
-    memcpy(&fn, &sym, sizeof fn); /* ISO C has no object-to-function pointer cast */
+    *state = 0;
+    char proc[64];
+    snprintf(proc, sizeof proc, "/proc/self/fd/%d", fd);
+    void *lib = dlopen(proc, RTLD_NOW | RTLD_LOCAL);
+    dyn_slip_fn fn = NULL;
+    if (lib) {
+        void *sym = dlsym(lib, DYN_COMPILE_SYMBOL);
+        memcpy(&fn, &sym, sizeof fn); /* ISO C has no object-to-function pointer cast */
+        if (!fn)
+            dlclose(lib);
+    }
+    /* a loaded object keeps its descriptor (it stays loaded for the life of the process):
+     * the dynamic loader knows objects by name, and a /proc name reused for another file
+     * would be taken for the one already loaded */
     if (!fn)
-        dlclose(lib);
+        close(fd);
     return fn;
 }
 
@@ -136,43 +235,56 @@ static dyn_slip_fn load(const char *so)
  * with kernels_lock held. */
 static dyn_slip_fn build(sq_ctx *ctx, const dyn_source *src, uint64_t h, const char *cc)
 {
-    char dir[3500], so[4096], tmp_c[4096], tmp_so[4096];
-    if (cache_dir(dir, sizeof dir) != 0) {
+    char dir[3500], so[4096], name[64], tmp_c[64], tmp_so[64], path_c[4096], path_so[4096];
+    const char *why;
+    dir[0] = '\0';
+    int dfd = cache_dir(dir, sizeof dir, &why);
+    if (dfd < 0) {
         unavailable = 1;
         sq_log(ctx, SQ_LOG_INFO, "dyn: no private cache directory for compiled models "
-                                 "(SQUEAL_CACHE_DIR, XDG_CACHE_HOME, HOME): generic evaluation");
+                                 "(SQUEAL_CACHE_DIR, XDG_CACHE_HOME, HOME: %s%s%s): generic "
+                                 "evaluation", dir, *dir ? ": " : "", why);
         return NULL;
     }
-    snprintf(so, sizeof so, "%s/slip-%016llx.so", dir, (unsigned long long)h);
-    dyn_slip_fn fn = load(so);
-    if (fn) {
-        sq_log(ctx, SQ_LOG_DEBUG, "dyn: compiled model %s from the cache", so);
+    snprintf(name, sizeof name, "slip-%016llx.so", (unsigned long long)h);
+    snprintf(so, sizeof so, "%s/%s", dir, name);
+    int state;
+    dyn_slip_fn fn = load(dfd, name, &state, &why);
+    if (fn || state < 0) {
+        if (fn)
+            sq_log(ctx, SQ_LOG_DEBUG, "dyn: compiled model %s from the cache", so);
+        else
+            sq_log(ctx, SQ_LOG_INFO, "dyn: %s not loaded (%s): generic evaluation", so, why);
+        close(dfd);
         return fn;
     }
     /* unique temporary names, renamed into place: concurrent processes never see half a file */
-    snprintf(tmp_c, sizeof tmp_c, "%s/slip-%016llx.%ld.c", dir, (unsigned long long)h,
+    snprintf(tmp_c, sizeof tmp_c, "slip-%016llx.%ld.c", (unsigned long long)h, (long)getpid());
+    snprintf(tmp_so, sizeof tmp_so, "slip-%016llx.%ld.so", (unsigned long long)h,
              (long)getpid());
-    snprintf(tmp_so, sizeof tmp_so, "%s/slip-%016llx.%ld.so", dir, (unsigned long long)h,
-             (long)getpid());
-    if (write_file(tmp_c, src->text, src->len) != 0) {
-        unlink(tmp_c);
-        return NULL;
-    }
-    int rc = run_compiler(cc, tmp_c, tmp_so);
-    unlink(tmp_c);
-    if (rc != 0) {
-        unlink(tmp_so);
+    snprintf(path_c, sizeof path_c, "%s/%s", dir, tmp_c);
+    snprintf(path_so, sizeof path_so, "%s/%s", dir, tmp_so);
+    int rc = write_file_at(dfd, tmp_c, src->text, src->len) != 0
+                 ? 1
+                 : run_compiler(cc, path_c, path_so);
+    unlinkat(dfd, tmp_c, 0);
+    /* the build is the user's own and closed to others whatever the umask */
+    int sofd = rc == 0 ? open_own_file(dfd, tmp_so, 1, &why) : -1;
+    if (sofd < 0)
+        rc = rc ? rc : 1;
+    if (sofd >= 0)
+        close(sofd);
+    if (rc != 0 || renameat(dfd, tmp_so, dfd, name) != 0) {
+        unlinkat(dfd, tmp_so, 0);
+        close(dfd);
         if (rc < 0)
             unavailable = 1;
         sq_log(ctx, SQ_LOG_INFO, "dyn: %s %s: generic evaluation of the model", cc,
                rc < 0 ? "could not be run (set SQUEAL_CC to a C compiler)" : "failed");
         return NULL;
     }
-    if (rename(tmp_so, so) != 0) {
-        unlink(tmp_so);
-        return NULL;
-    }
-    fn = load(so);
+    fn = load(dfd, name, &state, &why);
+    close(dfd);
     if (fn)
         sq_log(ctx, SQ_LOG_INFO, "dyn: compiled the model's sliding equations with %s into %s",
                cc, so);
