@@ -200,7 +200,11 @@ SQ_API sq_status sq_config_finish(sq_ctx *ctx, sq_config *cfg);
 /* ---- output files that appear whole or not at all, CSV tables, directories ---- */
 
 /* A file written under a temporary name in the same directory and renamed into
- * place by sq_output_commit; sq_output_abort (or a failed commit) removes it. */
+ * place by sq_output_commit; sq_output_abort (or a failed commit) removes it.  The
+ * temporary, "<path>.tmp" and 12 random letters, is created by sq_output_open and never
+ * opened if it exists or through a symbolic link (O_EXCL, O_NOFOLLOW), with the mode of a
+ * new file (0666 less the umask): another user who can write the directory cannot make
+ * squeal write elsewhere. */
 typedef struct {
     FILE *fp;        /* write through this */
     char *path;      /* final name */

@@ -40,6 +40,14 @@ expect_rc 143 "SIGTERM"
 expect_err "interrupted by SIGTERM" "the run says it was interrupted"
 no_temporaries "$SQ_TEST_TMP/term" "SIGTERM"
 
+# a sweep of simulations on two threads (40000 points)
+SWEEP=(sweep "$EX/dyn-shin.ini" --vary "friction pad_disc.beta=0:0.1:200" --vary "damper cp.damping=0.1:0.1:200" --simulate --threads 2)
+interrupted INT 1 "$SQ_TEST_TMP/sweep" "${SWEEP[@]}"
+expect_rc 130 "SIGINT during a sweep"
+expect_err "interrupted by SIGINT" "the sweep says it was interrupted"
+[ "$elapsed" -le 10 ] || fail "SIGINT stops the sweep soon (took $elapsed s)"
+no_temporaries "$SQ_TEST_TMP/sweep" "SIGINT during a sweep"
+
 # a short run: the signal lands in the analysis, in the writing of its files or after the
 # end; either the run finished (0) or it says it was interrupted, and never leaves a temporary
 SHORT=(respond "$HAM" --set transient.duration=0.004)
