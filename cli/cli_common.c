@@ -42,14 +42,12 @@ int sq_cli_opt_long(sq_cli *cli, const char *name, long lo, long hi, long *out)
     const char *v = sq_cli_opt(cli, name);
     if (!v)
         return 0;
-    char *end;
-    errno = 0;
-    long x = strtol(v, &end, 10);
-    if (end == v || *end || errno || x < lo || x > hi) {
-        sq_cli_usage_error(cli, "--%s %s: expected an integer in [%ld, %ld]", name, v, lo, hi);
+    int bad = sq_parse_long(v, lo, hi, out);
+    if (bad) {
+        sq_cli_usage_error(cli, "--%s %s: %s; accepted: an integer in [%ld, %ld]", name, v,
+                           bad < 0 ? "not an integer" : "out of range", lo, hi);
         return -1;
     }
-    *out = x;
     return 1;
 }
 

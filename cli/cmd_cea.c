@@ -1,5 +1,6 @@
 /* cmd_cea.c: "squeal cea": complex eigenvalue analysis of the braking system against the
  * friction coefficient (stability of steady sliding; a positive real part = squeal candidate). */
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,32 +11,42 @@
 #include "squeal/sq_fem.h"
 #include "squeal/sq_sparse.h"
 
-/* --mu START:STOP:COUNT */
-static int parse_mu(sq_cli *cli, sq_cea_options *opt)
+/* --mu START:STOP:COUNT gives the [cea] keys mu_start, mu_stop and mu_count: they are set
+ * as overrides, so that sq_cea_config reads them with the same getters and bounds as the
+ * keys of a file (mu_count in [2, 1000000]; a COUNT beyond long's range is refused, never
+ * clamped). */
+static int set_mu(sq_cli *cli)
 {
     const char *v = sq_cli_opt(cli, "mu");
     if (!v)
         return 0;
-    double a, b;
-    long n;
-    char tail;
-    if (sscanf(v, "%lf:%lf:%ld%c", &a, &b, &n, &tail) != 3)
+    const char *c1 = strchr(v, ':'), *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
+    char *end = NULL;
+    double a = c2 ? strtod(v, &end) : NAN;
+    int syntax = c2 && end == c1;
+    double b = syntax ? strtod(c1 + 1, &end) : NAN;
+    long n = 0;
+    int count = syntax && end == c2 ? sq_parse_long(c2 + 1, LONG_MIN, LONG_MAX, &n) : -1;
+    if (count < 0)
         return sq_cli_usage_error(cli, "--mu %s: expected START:STOP:COUNT, e.g. 0:0.6:61", v);
     if (!(isfinite(a) && isfinite(b) && a >= 0 && b >= a))
         return sq_cli_usage_error(cli, "--mu %s: need 0 <= START <= STOP", v);
-    if (n < 2)
+    if (count == 0 && n < 2)
         return sq_cli_usage_error(cli, "--mu %s: COUNT must be >= 2 (got %ld)", v, n);
-    opt->mu_start = a;
-    opt->mu_stop = b;
-    opt->mu_count = (size_t)n;
+    char set[3][96];
+    snprintf(set[0], sizeof set[0], "cea.mu_start=%.17g", a);
+    snprintf(set[1], sizeof set[1], "cea.mu_stop=%.17g", b);
+    snprintf(set[2], sizeof set[2], "cea.mu_count=%.60s", c2 + 1);
+    for (int i = 0; i < 3; i++) {
+        sq_status st = sq_config_set(cli->ctx, cli->cfg, set[i]);
+        if (st != SQ_OK)
+            return sq_cli_fail(cli, st);
+    }
     return 0;
 }
 
 static int parse_options(sq_cli *cli, sq_cea_options *opt)
 {
-    int code = parse_mu(cli, opt);
-    if (code)
-        return code;
     const char *m = sq_cli_opt(cli, "method");
     if (m) {
         if (strcmp(m, "reduced") == 0)
@@ -220,8 +231,17 @@ static int run(sq_cli *cli)
     double nominal = 0.5;
     sq_status st = sq_cea_config_system(cli->ctx, cli->cfg, &sys, &nominal);
     sq_cea_options opt;
+    code = set_mu(cli);
+    if (code) {
+        sq_cea_system_free(sys);
+        return code;
+    }
     sq_cea_config(cli->cfg, nominal, &opt);
-    code = sq_cli_finish_config(cli);
+    sq_status cst = sq_config_finish(cli->ctx, cli->cfg);
+    if (cst != SQ_OK && sq_cli_opt(cli, "mu"))
+        sq_error_append(cli->ctx, "(--mu %s gives [cea] mu_start, mu_stop and mu_count)",
+                        sq_cli_opt(cli, "mu"));
+    code = sq_cli_fail(cli, cst);
     if (!code && st != SQ_OK)
         code = sq_cli_fail(cli, st);
     if (!code)

@@ -161,6 +161,12 @@ typedef struct {
     const char *unit;  /* unit for messages */
 } sq_real_spec;
 
+/* The one integer reader of configuration keys and command-line options: the whole of text
+ * (spaces around it allowed) as a decimal integer in [lo, hi].  0 with *out set; -1 when text
+ * is not an integer; 1 when it is one outside [lo, hi], also one beyond long's range (never
+ * clamped to LONG_MAX).  *out is untouched unless 0 is returned. */
+SQ_API int sq_parse_long(const char *text, long lo, long hi, long *out);
+
 /* Getters return 1 when the key is present and valid, 0 when absent (default
  * stored) and -1 on a problem (recorded; *out holds the default). */
 SQ_API int sq_config_real(sq_config *cfg, const char *section, const char *key, double *out,

@@ -234,7 +234,8 @@ typedef struct {
 } sq_dyn_axis;
 
 /* Parse "section.key=START:STOP:COUNT"; SQ_ERR_USAGE with detail (quoting text) when
- * malformed. */
+ * malformed.  axis is zeroed ({0}, sq_dyn_sweep_defaults) or holds an earlier parse, whose
+ * path is freed first; free the last one with sq_dyn_axis_clear. */
 SQ_API sq_status sq_dyn_axis_parse(sq_ctx *ctx, const char *text, sq_dyn_axis *axis);
 SQ_API void sq_dyn_axis_clear(sq_dyn_axis *axis);
 

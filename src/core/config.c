@@ -211,6 +211,8 @@ typedef struct {
     sq_config *cfg;
     int failed;        /* out of memory */
     int duplicate;
+    int too_long;      /* line number of a line longer than inih's buffer holds, or 0 */
+    int max_line;      /* the longest line accepted (characters, without its newline) */
 } reader_state;
 
 static void note_section_header(reader_state *st, const char *buf)
@@ -242,10 +244,47 @@ static void note_section_header(reader_state *st, const char *buf)
     free(t);
 }
 
+/* The next character of the input, taken (take) or only looked at; EOF at its end. */
+static int next_char(reader_state *st, int take)
+{
+    if (st->fp) {
+        int c = getc(st->fp);
+        if (!take && c != EOF)
+            ungetc(c, st->fp);
+        return c;
+    }
+    if (!st->text || !*st->text)
+        return EOF;
+    return (unsigned char)(take ? *st->text++ : *st->text);
+}
+
+/* A line that filled inih's buffer (num - 1 characters) without its end: its newline
+ * (or CR LF) is taken if that is all that is left of it; anything else means a longer line,
+ * which inih would split into two, the tail read as a line of its own (a comment's tail
+ * becoming a setting), so it is refused. */
+static int line_fits(reader_state *st, const char *str, int num)
+{
+    size_t n = strlen(str);
+    if ((int)n < num - 1 || (n > 0 && str[n - 1] == '\n'))
+        return 1;
+    int c = next_char(st, 0);
+    if (c == '\r') {
+        next_char(st, 1);
+        c = next_char(st, 0);
+        if (c != '\n')
+            return 0;
+    }
+    if (c == '\n')
+        next_char(st, 1);
+    return c == '\n' || c == EOF;
+}
+
 static char *read_line(char *str, int num, void *stream)
 {
     reader_state *st = stream;
     char *r = NULL;
+    if (st->too_long)
+        return NULL;
     if (st->fp) {
         r = fgets(str, num, st->fp);
     } else if (st->text && *st->text) {
@@ -258,6 +297,11 @@ static char *read_line(char *str, int num, void *stream)
         }
         str[i] = '\0';
         r = str;
+    }
+    if (r && !line_fits(st, r, num)) {
+        st->too_long = st->line + 1;
+        st->max_line = num - 1;
+        return NULL;
     }
     if (r) {
         st->line++;
@@ -297,6 +341,11 @@ static sq_status parse_with(sq_ctx *ctx, sq_config *cfg, reader_state *st)
     int err = ini_parse_stream(read_line, st, on_value, st);
     if (st->failed)
         return sq_error(ctx, SQ_ERR_NOMEM, "out of memory reading %s", cfg->path);
+    if (st->too_long)
+        return sq_error(ctx, SQ_ERR_INPUT,
+                        "%s:%d: line longer than %d characters; accepted: lines of at most %d "
+                        "characters (split a long comment over several lines)",
+                        cfg->path, st->too_long, st->max_line, st->max_line);
     if (err > 0)
         return sq_error(ctx, SQ_ERR_INPUT, "%s:%d: not a valid INI line (expected [section] or key = value)",
                         cfg->path, err);

@@ -83,6 +83,27 @@ int sq_config_real(sq_config *cfg, const char *section, const char *key, double 
     return 1;
 }
 
+int sq_parse_long(const char *text, long lo, long hi, long *out)
+{
+    const char *p = text;
+    while (isspace((unsigned char)*p))
+        p++;
+    const char *digits = p + (*p == '+' || *p == '-');
+    if (!isdigit((unsigned char)*digits))
+        return -1; /* strtol would also skip a second sign or spaces after the sign */
+    char *end = NULL;
+    errno = 0;
+    long v = strtol(p, &end, 10);
+    while (isspace((unsigned char)*end))
+        end++;
+    if (*end)
+        return -1;
+    if (errno == ERANGE || v < lo || v > hi)
+        return 1;
+    *out = v;
+    return 0;
+}
+
 int sq_config_int(sq_config *cfg, const char *section, const char *key, long *out, int required,
                   long def, long lo, long hi)
 {
@@ -97,20 +118,17 @@ int sq_config_int(sq_config *cfg, const char *section, const char *key, long *ou
         }
         return 0;
     }
-    char *end = NULL;
-    errno = 0;
-    long v = strtol(e->value, &end, 10);
-    while (end && isspace((unsigned char)*end))
-        end++;
-    if (end == e->value || (end && *end) || errno == ERANGE) {
+    long v = 0;
+    int bad = sq_parse_long(e->value, lo, hi, &v);
+    if (bad < 0) {
         sq_config_problem_at(cfg, e, section,
                              "%s = '%s' in [%s] is not an integer (expected [%ld, %ld])", key,
                              e->value, section, lo, hi);
         return -1;
     }
-    if (v < lo || v > hi) {
-        sq_config_problem_at(cfg, e, section, "%s = %ld in [%s] is out of range; accepted: [%ld, %ld]",
-                             key, v, section, lo, hi);
+    if (bad > 0) {
+        sq_config_problem_at(cfg, e, section, "%s = %s in [%s] is out of range; accepted: [%ld, %ld]",
+                             key, e->value, section, lo, hi);
         return -1;
     }
     *out = v;

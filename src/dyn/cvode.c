@@ -5,6 +5,7 @@
 #include <cvode/cvode.h>
 #include <math.h>
 #include <nvector/nvector_serial.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sundials/sundials_context.h>
@@ -19,7 +20,17 @@ typedef struct {
     signed char *dir;
     double *a;
     int bad;
+    char why[256]; /* CVODE's last error message, kept for ours (the library never prints) */
 } cv_data;
+
+static void keep_error(int code, const char *module, const char *function, char *msg, void *user)
+{
+    (void)code;
+    (void)module;
+    (void)function;
+    cv_data *d = user;
+    snprintf(d->why, sizeof d->why, "%s", msg ? msg : "");
+}
 
 static int rhs(sunrealtype t, N_Vector yv, N_Vector ydot, void *user)
 {
@@ -74,7 +85,7 @@ sq_status dyn_run_cvode(sq_ctx *ctx, dyn_sys *S, const sq_dyn_model *m, sq_dyn_s
     SUNMatrix A = NULL;
     SUNLinearSolver LS = NULL;
     void *cv = NULL;
-    cv_data d = {S, NULL, NULL, NULL, 0};
+    cv_data d = {S, NULL, NULL, NULL, 0, ""};
     d.mode = sq_calloc(ctx, (size_t)nc + 1, 1);
     d.dir = sq_calloc(ctx, (size_t)nc + 1, 1);
     d.a = sq_calloc(ctx, (size_t)n1, sizeof *d.a);
@@ -95,7 +106,8 @@ sq_status dyn_run_cvode(sq_ctx *ctx, dyn_sys *S, const sq_dyn_model *m, sq_dyn_s
     memcpy(y + n1, m->v0, m->ndof * sizeof *y);
     dyn_initial_modes(S, 0, y, d.mode, d.dir, d.a);
     if (CVodeInit(cv, rhs, 0.0, yv) || CVodeSStolerances(cv, m->rtol, m->atol) ||
-        CVodeSetUserData(cv, &d) || CVodeSetLinearSolver(cv, LS, A) ||
+        CVodeSetUserData(cv, &d) || CVodeSetErrHandlerFn(cv, keep_error, &d) ||
+        CVodeSetLinearSolver(cv, LS, A) ||
         CVodeSetMaxNumSteps(cv, 1000000) || (nc && CVodeRootInit(cv, 2 * nc, roots)) ||
         CVodeSetMaxStep(cv, m->time_step)) {
         st = sq_error(ctx, SQ_ERR_LIBRARY, "CVODE: could not set up the integrator");
@@ -103,15 +115,19 @@ sq_status dyn_run_cvode(sq_ctx *ctx, dyn_sys *S, const sq_dyn_model *m, sq_dyn_s
     }
     dyn_record(S, r, 0, 0, y, d.mode);
     double t = 0;
-    long nsteps_total = 0, nevent_limit = 100000 + (long)(m->duration / m->time_step) * 4;
+    long nsteps_total = 0, nevent_limit = 100000 + 4 * (long)(r->nt - 1);
     for (size_t k = 1; k < r->nt; k++) {
         const double tout = (double)k * m->time_step;
         while (t < tout) {
             int flag = CVode(cv, tout, yv, &t, CV_NORMAL);
             if (flag < 0 || d.bad) {
+                /* SUNDIALS 6 mallocs the flag's name: the caller frees it */
+                char *name = d.bad ? NULL : CVodeGetReturnFlagName(flag);
                 st = sq_error(ctx, d.bad ? SQ_ERR_SINGULAR : SQ_ERR_NOCONV,
-                              "CVODE failed at t = %g s (%s)", t,
-                              d.bad ? "singular stick constraint" : CVodeGetReturnFlagName(flag));
+                              "CVODE failed at t = %g s (%s%s%s)", t,
+                              d.bad ? "singular stick constraint" : name ? name : "?",
+                              d.why[0] && !d.bad ? ": " : "", d.bad ? "" : d.why);
+                free(name);
                 goto done;
             }
             if (flag != CV_ROOT_RETURN)

@@ -57,6 +57,24 @@ typedef struct {
     void *mem;             /* one block for everything above */
 } dyn_sys;
 
+/* The most output intervals (duration / time_step) a simulation takes: every interval is a
+ * stored sample of each dof's displacement and velocity and each contact's load, so the
+ * bound keeps the result's storage and run time within what a duration and time_step can
+ * sensibly ask for (10^7 samples: some 0.5 GB for a 2-dof model); sq_dyn_check and the
+ * [simulate] reader refuse more, before anything is allocated. */
+#define DYN_MAX_STEPS 10000000.0
+
+/* Output intervals duration / time_step imply (NAN or inf for nonsense values): the
+ * simulation stores this many + 1 samples. */
+static inline double dyn_steps(double duration, double time_step)
+{
+    return floor(duration / time_step + 1e-9);
+}
+
+/* Record or return the problem when duration and time_step imply more than DYN_MAX_STEPS:
+ * writes the message into buf and returns 1, else 0. */
+int dyn_steps_problem(double duration, double time_step, char *buf, size_t size);
+
 /* Models of up to this many dofs get their own unrolled RK4 loop (rk4.c). */
 #define DYN_NFIXED 8
 

@@ -141,7 +141,22 @@ sq_status sq_dyn_check(sq_ctx *ctx, const sq_dyn_model *m)
         return sq_error(ctx, SQ_ERR_INPUT,
                         "simulate: need duration > 0 s and 0 < time_step <= duration (got %g, %g)",
                         m->duration, m->time_step);
+    char why[256];
+    if (isfinite(m->duration) && dyn_steps_problem(m->duration, m->time_step, why, sizeof why))
+        return sq_error(ctx, SQ_ERR_INPUT, "%s", why);
     return SQ_OK;
+}
+
+int dyn_steps_problem(double duration, double time_step, char *buf, size_t size)
+{
+    const double n = dyn_steps(duration, time_step);
+    if (n <= DYN_MAX_STEPS)
+        return 0;
+    snprintf(buf, size,
+             "[simulate] duration = %g s and time_step = %g s imply %.3g steps (duration / "
+             "time_step); accepted: at most %.0f (a longer time_step or a shorter duration)",
+             duration, time_step, n, DYN_MAX_STEPS);
+    return 1;
 }
 
 typedef struct {

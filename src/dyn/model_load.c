@@ -427,6 +427,10 @@ static void read_simulate(sq_ctx *ctx, int *nomem, sq_config *cfg, sq_dyn_model 
         sq_config_problem(cfg, "simulate", "time_step",
                           "time_step = %g s in [simulate] exceeds duration = %g s", m->time_step,
                           m->duration);
+    char why[256];
+    if (have && m->duration > 0 && m->time_step > 0 &&
+        dyn_steps_problem(m->duration, m->time_step, why, sizeof why))
+        sq_config_problem(cfg, "simulate", "time_step", "%s", why);
     read_initial(ctx, nomem, cfg, m);
     read_flags(ctx, nomem, cfg, m, "classify", m->classify);
     read_flags(ctx, nomem, cfg, m, "phase", m->phase);

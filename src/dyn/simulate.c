@@ -100,7 +100,7 @@ sq_status sq_dyn_simulate_run(sq_ctx *ctx, const sq_dyn_model *m,
     dyn_sys S;
     if ((st = dyn_sys_build(ctx, m, &S)) != SQ_OK)
         return st;
-    size_t nt = (size_t)floor(m->duration / m->time_step + 1e-9) + 1;
+    size_t nt = (size_t)dyn_steps(m->duration, m->time_step) + 1; /* bounded by sq_dyn_check */
     if ((st = dyn_result_alloc(ctx, r, m->ndof, m->nfriction, nt)) != SQ_OK)
         goto fail;
     char names[256];

@@ -12,7 +12,7 @@
 
 sq_status sq_dyn_axis_parse(sq_ctx *ctx, const char *text, sq_dyn_axis *axis)
 {
-    memset(axis, 0, sizeof *axis);
+    sq_dyn_axis_clear(axis); /* an axis in use gives its path back first */
     const char *eq = strrchr(text, '=');
     double a = NAN, b = NAN;
     long count = 0;
