@@ -63,6 +63,9 @@ typedef struct {
  * sensibly ask for (10^7 samples: some 0.5 GB for a 2-dof model); sq_dyn_check and the
  * [simulate] reader refuse more, before anything is allocated. */
 #define DYN_MAX_STEPS 10000000.0
+/* Points of a parameter sweep, both axes together: 10^7 points are about 0.5 GB of results
+ * (and hours of work), a bound a map of any useful resolution stays far below. */
+#define DYN_SWEEP_MAX_POINTS 10000000.0
 
 /* Output intervals duration / time_step imply (NAN or inf for nonsense values): the
  * simulation stores this many + 1 samples. */

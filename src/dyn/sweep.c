@@ -190,6 +190,15 @@ sq_status sq_dyn_sweep_run(sq_ctx *ctx, const sq_dyn_model *m, const sq_dyn_swee
     if (spec->simulate && !isfinite(m->duration))
         return sq_error(ctx, SQ_ERR_INPUT,
                         "simulating every sweep point needs a [simulate] section with duration");
+    /* the grid bounded before anything is allocated: 10^6 x 10^6 points would be 10^12 */
+    const double npoints = (double)spec->axis[0].count *
+                           (double)(spec->naxis == 2 ? spec->axis[1].count : 1);
+    if (npoints > DYN_SWEEP_MAX_POINTS)
+        return sq_error(ctx, SQ_ERR_INPUT,
+                        "a sweep of %zu x %zu points (%.0f); accepted: at most %.0f points "
+                        "(fewer points on an axis)",
+                        spec->axis[0].count, spec->naxis == 2 ? spec->axis[1].count : 1,
+                        npoints, DYN_SWEEP_MAX_POINTS);
     sq_status st = alloc_result(ctx, spec, r);
     if (st == SQ_OK)
         st = check_points(ctx, m, spec, r);

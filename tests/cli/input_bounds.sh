@@ -67,4 +67,8 @@ run cea "$TWO" --json --set cea.mu_start=0.1 --set cea.mu_stop=0.9 --set cea.mu_
 { sed -n '/^\[matrices\]/,/^friction_stiffness/p' "$TWO" | sed "s|= |= $EX/|"
   printf '[cea]\n%s' "$(printf ';%.0s' $(seq 199))"; echo 'mu_count = 7'; } > "$SQ_TEST_TMP/cea-long.ini"
 refused "cea-long.ini:6: line longer than 199 characters" "an over-long comment line" cea "$SQ_TEST_TMP/cea-long.ini"
+# a two-axis sweep of 10^6 x 10^6 points: refused before anything is allocated
+refused "a sweep of 1000000 x 1000000 points (1000000000000); accepted: at most 10000000 points" \
+  "a 10^12-point sweep" sweep "$EX/dyn-shin.ini" --vary "friction pad_disc.beta=0:0.1:1000000" \
+  --vary "damper cp.damping=0.1:0.2:1000000"
 finish
