@@ -133,9 +133,9 @@ char *sq_cli_out_path(sq_cli *cli, const char *name)
 {
     if (!cli->out_dir)
         return NULL;
-    if (sq_make_dirs(cli->ctx, cli->out_dir) != SQ_OK)
-        return NULL;
-    return sq_path_join(cli->ctx, cli->out_dir, name);
+    char *path;
+    sq_output_path(cli->ctx, cli->out_dir, name, &path);
+    return path;
 }
 
 int sq_cli_print_json(sq_cli *cli, cJSON *doc)

@@ -10,9 +10,7 @@
 sq_status sq_fd_spectrum(sq_ctx *ctx, const double *x, size_t n, double dt, double *freq,
                          double *amplitude)
 {
-    if (n < 4)
-        return sq_error(ctx, SQ_ERR_INPUT, "fd: a spectrum needs at least 4 samples (got %zu)", n);
-    double mean = 0;
+    double mean = 0; /* sq_spectrum_hann refuses fewer than 4 samples */
     for (size_t k = 0; k < n; k++)
         mean += x[k];
     mean /= (double)n;

@@ -20,8 +20,7 @@ static sq_status write_probe_table(sq_ctx *ctx, const char *dir, const char *nam
     const char **hdr = sq_calloc(ctx, nc, sizeof *hdr);
     char(*names)[96] = sq_calloc(ctx, nc, sizeof *names);
     double *data = sq_calloc(ctx, nrows * nc, sizeof *data);
-    char *path = hdr && names && data ? sq_path_join(ctx, dir, name) : NULL;
-    sq_status s = path ? SQ_OK : SQ_ERR_NOMEM;
+    sq_status s = hdr && names && data ? SQ_OK : SQ_ERR_NOMEM;
     if (s == SQ_OK) {
         hdr[0] = x_name;
         for (size_t k = 0; k < np; k++) {
@@ -33,13 +32,11 @@ static sq_status write_probe_table(sq_ctx *ctx, const char *dir, const char *nam
             for (size_t k = 0; k < np; k++)
                 data[t * nc + 1 + k] = y[k * nrows + t];
         }
-        sq_table tab = {nrows, nc, hdr, data};
-        s = sq_csv_write(ctx, path, &tab, comment);
+        s = sq_csv_write_in(ctx, dir, name, nrows, nc, hdr, data, comment);
     }
     free(hdr);
     free(names);
     free(data);
-    free(path);
     return s;
 }
 
@@ -165,8 +162,7 @@ static sq_status write_static(sq_ctx *ctx, const char *dir, const sq_fd_respond_
     size_t nr = m->nr, nt = m->nt;
     double *field = sq_calloc(ctx, nr * nt, sizeof *field);
     double *data = field ? sq_calloc(ctx, nr * nt * 3, sizeof *data) : NULL;
-    char *path = data ? sq_path_join(ctx, dir, "static.csv") : NULL;
-    sq_status s = path ? SQ_OK : SQ_ERR_NOMEM;
+    sq_status s = data ? SQ_OK : SQ_ERR_NOMEM;
     if (s == SQ_OK) {
         sq_fd_expand(m, r->static_w, field);
         for (size_t k = 0; k < nr * nt; k++) {
@@ -175,8 +171,8 @@ static sq_status write_static(sq_ctx *ctx, const char *dir, const sq_fd_respond_
             data[3 * k + 2] = field[k];
         }
         static const char *const hdr[] = {"radius_m", "angle_deg", "deflection_m"};
-        sq_table tab = {nr * nt, 3, hdr, data};
-        s = sq_csv_write(ctx, path, &tab, "static deflection D A w = p under the constant loads");
+        s = sq_csv_write_in(ctx, dir, "static.csv", nr * nt, 3, hdr, data,
+                            "static deflection D A w = p under the constant loads");
     }
     if (s == SQ_OK) {
         char *png = sq_path_join(ctx, dir, "static.png");
@@ -187,7 +183,6 @@ static sq_status write_static(sq_ctx *ctx, const char *dir, const sq_fd_respond_
     }
     free(field);
     free(data);
-    free(path);
     return s;
 }
 

@@ -8,15 +8,11 @@
 
 static sq_status write_csv(sq_ctx *ctx, const char *dir, const sq_fem_result *modes)
 {
-    char *path = sq_path_join(ctx, dir, "modes.csv");
     static const char *const header[] = {"mode", "frequency_hz", "family", "nodal_diameters",
                                          "nodal_circles", "residual"};
     double *data = sq_calloc(ctx, modes->count ? modes->count * 6 : 1, sizeof *data);
-    if (!path || !data) {
-        free(path);
-        free(data);
+    if (!data)
         return SQ_ERR_NOMEM;
-    }
     for (size_t i = 0; i < modes->count; i++) {
         const sq_fem_mode *m = &modes->modes[i];
         double *row = data + 6 * i;
@@ -27,13 +23,11 @@ static sq_status write_csv(sq_ctx *ctx, const char *dir, const sq_fem_result *mo
         row[4] = m->nodal_circles;
         row[5] = m->residual;
     }
-    sq_table t = {modes->count, 6, header, data};
-    sq_status s = sq_csv_write(ctx, path, &t,
-                               "finite-element modes; family 0 = out_of_plane, 1 = "
-                               "in_plane_radial, 2 = in_plane_tangential; each double pair "
-                               "listed twice; residual = ||K x - lambda M x|| / ||K x||");
+    sq_status s = sq_csv_write_in(ctx, dir, "modes.csv", modes->count, 6, header, data,
+                                  "finite-element modes; family 0 = out_of_plane, 1 = "
+                                  "in_plane_radial, 2 = in_plane_tangential; each double pair "
+                                  "listed twice; residual = ||K x - lambda M x|| / ||K x||");
     free(data);
-    free(path);
     return s;
 }
 
